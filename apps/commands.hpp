@@ -1,0 +1,15 @@
+#pragma once
+// One function per command; each gets the arguments after the command name and returns
+// the process exit status (0 success, 1 bad input or usage, 2 internal error).
+#include <string>
+#include <vector>
+
+namespace mlslice {
+
+using Args = std::vector<std::string>;
+
+int run_info(const Args& args);
+int run_sample(const Args& args);
+int run_bench(const Args& args);
+
+}  // namespace mlslice

@@ -1,0 +1,57 @@
+#pragma once
+// The input options shared by every command that reads points (info, and later analyze
+// and slice): --format --scale --units --normals --normal-k --normal-fit --mls-h --index,
+// and the preparation they drive: read, scale, validate, normals, spacing, h, index.
+#include "core/mls_surface.hpp"
+#include "io/point_cloud_normals.hpp"
+#include "io/point_format.hpp"
+
+#include <boost/program_options.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mlslice {
+
+// h = kAutoHFactor x average spacing (mean distance to the 6 nearest neighbours) unless
+// --mls-h is given; see docs/mls-surface.md for why 2.
+constexpr double kAutoHFactor = 2.0;
+
+struct InputOptions {
+  std::string format;        // empty: from the extension
+  double scale = 1.0;
+  std::string units = "mm";  // mm | inch | m
+  std::string normals = "auto";  // auto | file | estimate
+  int normal_k = 18;
+  std::string normal_fit = "jet";  // jet | pca
+  double mls_h = 0.0;        // 0: automatic
+  std::string index = "grid";  // grid | kdtree
+};
+
+boost::program_options::options_description input_options_description(InputOptions& options);
+
+using StageTimes = std::vector<std::pair<std::string, double>>;
+
+struct PreparedInput {
+  std::string path;
+  PointFormat format = PointFormat::Ply;
+  PointCloud cloud;
+  bool normals_in_file = false;
+  bool normals_estimated = false;
+  NormalEstimate normal_report;
+  double unit_factor = 1.0;  // input units to mm, scale included
+  double average_spacing = 0.0;
+  double h = 0.0;
+  bool h_automatic = true;
+  std::unique_ptr<SpatialIndex> index;
+  std::unique_ptr<MlsSurface> surface;
+  StageTimes timing;
+};
+
+// Throws InputError (bad file or option value) with a message naming the file.
+PreparedInput prepare_input(const std::string& path, const InputOptions& options);
+
+}  // namespace mlslice

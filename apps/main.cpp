@@ -1,0 +1,82 @@
+// mlslice: slices point clouds on their MLS surface. This file dispatches the commands
+// and owns the exit codes: 0 success, 1 bad input or usage, 2 internal error.
+#include "apps/command_line.hpp"
+#include "apps/commands.hpp"
+#include "core/input_error.hpp"
+
+#include <boost/program_options.hpp>
+
+#include <iostream>
+
+namespace mlslice {
+
+namespace po = boost::program_options;
+
+bool parse_command(const Args& args, const std::string& usage, const std::string& about,
+                   po::options_description& options, const po::positional_options_description& positional,
+                   po::variables_map& vm) {
+  options.add_options()("help,h", "show this help");
+  po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+  if (vm.count("help")) {
+    std::cout << "usage: " << usage << "\n\n" << about << "\n\n" << options << "\n";
+    return false;
+  }
+  po::notify(vm);
+  return true;
+}
+
+namespace {
+
+const char* kOverview =
+    "usage: mlslice <command> [options]\n"
+    "\n"
+    "Slices scanned point clouds on their moving-least-squares surface.\n"
+    "\n"
+    "commands:\n"
+    "  info FILE      validate a point cloud and report its MLS parameters\n"
+    "  sample SHAPE   write a point cloud sampled on an analytic surface\n"
+    "  bench          measure MLS evaluation and neighbour-search speed\n"
+    "\n"
+    "  mlslice <command> --help   options of one command\n"
+    "  mlslice --version          print the version\n"
+    "\n"
+    "exit status: 0 done, 1 bad input or usage, 2 internal error\n";
+
+int dispatch(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kOverview;
+    return 1;
+  }
+  const std::string command = argv[1];
+  const Args args(argv + 2, argv + argc);
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kOverview;
+    return 0;
+  }
+  if (command == "--version") {
+    std::cout << "mlslice " << MLSLICE_VERSION << "\n";
+    return 0;
+  }
+  if (command == "info") return run_info(args);
+  if (command == "sample") return run_sample(args);
+  if (command == "bench") return run_bench(args);
+  throw po::error("unknown command '" + command + "', expected info, sample or bench (see mlslice --help)");
+}
+
+}  // namespace
+}  // namespace mlslice
+
+int main(int argc, char** argv) {
+  try {
+    return mlslice::dispatch(argc, argv);
+  } catch (const mlslice::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const boost::program_options::error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal error: " << e.what() << "\n";
+    return 2;
+  }
+}

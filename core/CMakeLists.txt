@@ -1,0 +1,14 @@
+# core/: the MLS surface and the Morse analysis. Eigen and the standard library only;
+# the layering test in tests/ fails if anything here includes CGAL, Clipper, io/ or toolpath/.
+add_library(mlslice_core
+  analytic_shape.cpp
+  mls_evaluate.cpp
+  mls_surface.cpp
+  mls_projection.cpp
+  random.cpp
+  spatial_sort.cpp
+  uniform_grid_index.cpp
+  validate_cloud.cpp
+)
+target_include_directories(mlslice_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mlslice_core PUBLIC Eigen3::Eigen)

@@ -1,0 +1,19 @@
+# io/: everything that touches files, and the only place CGAL is included. CGAL stays in
+# three translation units (read_point_cloud.cpp, point_cloud_normals.cpp,
+# cgal_kd_tree_index.cpp); no CGAL type appears in a header here.
+find_package(CGAL REQUIRED)
+
+add_library(mlslice_io
+  atomic_file.cpp
+  cgal_kd_tree_index.cpp
+  json_writer.cpp
+  ply_header.cpp
+  point_cloud_normals.cpp
+  point_format.cpp
+  read_point_cloud.cpp
+  text_records.cpp
+  write_point_cloud.cpp
+)
+target_include_directories(mlslice_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mlslice_io PUBLIC mlslice_core PRIVATE CGAL::CGAL TBB::tbb)
+target_compile_definitions(mlslice_io PRIVATE CGAL_LINKED_WITH_TBB)

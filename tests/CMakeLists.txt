@@ -1,0 +1,47 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(mlslice_test_main OBJECT support/catch_main.cpp support/temp_dir.cpp)
+target_link_libraries(mlslice_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen)
+target_include_directories(mlslice_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+
+# core/: pure maths, no files.
+add_executable(mlslice_core_tests
+  core/analytic_shape_test.cpp
+  core/mls_evaluate_test.cpp
+  core/mls_kernel_test.cpp
+  core/mls_projection_test.cpp
+  core/spatial_sort_test.cpp
+  core/uniform_grid_index_test.cpp
+  core/validate_cloud_test.cpp
+)
+target_link_libraries(mlslice_core_tests PRIVATE mlslice_core mlslice_test_main)
+catch_discover_tests(mlslice_core_tests TEST_PREFIX "core: ")
+
+# io/: readers, writers, normals, the CGAL kd-tree.
+add_executable(mlslice_io_tests
+  io/atomic_file_test.cpp
+  io/cgal_kd_tree_index_test.cpp
+  io/json_writer_test.cpp
+  io/point_cloud_normals_test.cpp
+  io/read_point_cloud_test.cpp
+)
+target_link_libraries(mlslice_io_tests PRIVATE mlslice_io mlslice_test_main)
+target_compile_definitions(mlslice_io_tests PRIVATE MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+catch_discover_tests(mlslice_io_tests TEST_PREFIX "io: ")
+
+# apps/: the command line, run as a user runs it.
+add_executable(mlslice_cli_tests
+  apps/cli_bad_input_test.cpp
+  apps/cli_commands_test.cpp
+  support/run_command.cpp
+)
+target_link_libraries(mlslice_cli_tests PRIVATE mlslice_core mlslice_test_main)
+target_compile_definitions(mlslice_cli_tests PRIVATE MLSLICE_BINARY="$<TARGET_FILE:mlslice>"
+                                                     MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(mlslice_cli_tests mlslice)
+catch_discover_tests(mlslice_cli_tests TEST_PREFIX "cli: ")
+
+# The layering rules of DEVELOPERS.md, checked on the sources.
+add_test(NAME "layering: core, io, toolpath include only what they may"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

@@ -1,0 +1,89 @@
+#include "support/run_command.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+using mlslice::test::run_mlslice;
+namespace test = mlslice::test;
+
+namespace {
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST_CASE("help and version for the program and every command", "[cli]") {
+  auto r = run_mlslice({"--help"});
+  CHECK(r.status == 0);
+  CHECK(r.out.find("usage: mlslice <command>") == 0);
+  r = run_mlslice({"--version"});
+  CHECK(r.status == 0);
+  CHECK(r.out.find("mlslice ") == 0);
+  for (const char* cmd : {"info", "sample", "bench"}) {
+    r = run_mlslice({cmd, "--help"});
+    CAPTURE(cmd);
+    CHECK(r.status == 0);
+    CHECK(r.out.find(std::string("usage: mlslice ") + cmd) == 0);
+  }
+  r = run_mlslice({});
+  CHECK(r.status == 1);
+}
+
+TEST_CASE("info reports a bundled example, in text and JSON", "[cli]") {
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/torus-standing.ply";
+  auto r = run_mlslice({"info", example, "--probe", "300"});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out.find("normals     from the file") != std::string::npos);
+  CHECK(r.out.find("300 samples: 300 converged") != std::string::npos);
+  r = run_mlslice({"info", example, "--json", "--probe", "300"});
+  REQUIRE(r.status == 0);
+  for (const char* key : {"\"points\": 10000", "\"bbox\":", "\"normals\": \"file\"", "\"average_spacing\":",
+                          "\"h\":", "\"timing_s\":", "\"converged\": 300"})
+    CHECK(r.out.find(key) != std::string::npos);
+}
+
+TEST_CASE("info estimates normals when the file has none", "[cli]") {
+  test::TempDir d;
+  const auto f = d.file("s.xyz");
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "3000", "-o", f, "--no-normals"}).status == 0);
+  const auto r = run_mlslice({"info", f, "--json", "--probe", "200"});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("\"normals\": \"estimated\"") != std::string::npos);
+  CHECK(r.out.find("\"unoriented\": 0") != std::string::npos);
+  CHECK(r.out.find("\"converged\": 200") != std::string::npos);
+}
+
+TEST_CASE("units and scale turn input units into mm", "[cli]") {
+  test::TempDir d;
+  const auto f = d.file("s.ply");
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "2000", "-o", f}).status == 0);
+  const auto r = run_mlslice({"info", f, "--json", "--units", "inch", "--scale", "0.5", "--probe", "10"});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("\"unit_factor\": 12.7") != std::string::npos);
+}
+
+TEST_CASE("sample is deterministic and writes every format", "[cli]") {
+  test::TempDir d;
+  for (const char* ext : {"ply", "xyz", "pwn", "off"}) {
+    const auto a = d.file(std::string("a.") + ext), b = d.file(std::string("b.") + ext);
+    REQUIRE(run_mlslice({"sample", "trefoil", "-n", "500", "--seed", "4", "--noise", "0.1", "-o", a}).status == 0);
+    REQUIRE(run_mlslice({"sample", "trefoil", "-n", "500", "--seed", "4", "--noise", "0.1", "-o", b}).status == 0);
+    CHECK(slurp(a) == slurp(b));
+    CHECK(!slurp(a).empty());
+  }
+}
+
+TEST_CASE("sample into a missing folder fails and writes nothing", "[cli]") {
+  test::TempDir d;
+  const auto out = d.file("nope/s.ply");
+  const auto r = run_mlslice({"sample", "sphere", "-n", "100", "-o", out});
+  CHECK(r.status == 1);
+  CHECK(r.err == "error: " + out + ": folder '" + d.file("nope") + "' does not exist\n");
+  CHECK(d.entries().empty());
+}

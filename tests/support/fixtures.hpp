@@ -1,0 +1,43 @@
+#pragma once
+// Sampled analytic surfaces with a brute-force neighbour search, for core/ tests that
+// must not depend on io/.
+#include "core/analytic_shape.hpp"
+#include "core/mls_surface.hpp"
+#include "core/uniform_grid_index.hpp"
+
+#include <cmath>
+#include <memory>
+
+namespace mlslice::test {
+
+// CGAL's average spacing (mean distance to the 6 nearest neighbours) of n uniform
+// random samples of a surface of area A is 0.84 sqrt(A / n) (measured on the fixtures,
+// checked in tests/io/point_cloud_normals_test.cpp).
+inline double nominal_spacing(const AnalyticShape& shape, std::size_t n) {
+  return 0.84 * std::sqrt(shape.area() / static_cast<double>(n));
+}
+
+// The automatic h of the command line: 2 x average spacing.
+inline double nominal_h(const AnalyticShape& shape, std::size_t n) { return 2.0 * nominal_spacing(shape, n); }
+
+struct SampledSurface {
+  std::unique_ptr<AnalyticShape> shape;
+  PointCloud cloud;
+  double h = 0;
+  std::unique_ptr<UniformGridIndex> index;
+  std::unique_ptr<MlsSurface> surface;
+};
+
+inline SampledSurface sampled_surface(ShapeKind kind, std::size_t n, double noise = 0.0, std::uint64_t seed = 7,
+                                      double h_factor = 1.0) {
+  SampledSurface s;
+  s.shape = make_shape(kind);
+  Random rng(seed);
+  s.cloud = sample_shape(*s.shape, n, noise, rng);
+  s.h = h_factor * nominal_h(*s.shape, n);
+  s.index = std::make_unique<UniformGridIndex>(s.cloud.points, 3.0 * s.h);
+  s.surface = std::make_unique<MlsSurface>(s.cloud, *s.index, s.h);
+  return s;
+}
+
+}  // namespace mlslice::test

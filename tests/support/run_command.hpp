@@ -1,0 +1,21 @@
+#pragma once
+// Runs the mlslice binary as a user would, capturing stdout, stderr and the exit status.
+#include "support/temp_dir.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mlslice::test {
+
+struct CommandResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+// Arguments are passed without a shell (fork/exec), so they need no quoting.
+CommandResult run_mlslice(const std::vector<std::string>& args);
+
+
+
+}  // namespace mlslice::test
