@@ -1,5 +1,11 @@
 // mlslice bench: speed of the MLS engine on a sampled torus, the CGAL kd-tree and the
 // uniform grid measured side by side in the same run (the kd-tree is the baseline).
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+
 #include "apps/command_line.hpp"
 #include "apps/timer.hpp"
 #include "core/analytic_shape.hpp"
@@ -8,12 +14,6 @@
 #include "core/uniform_grid_index.hpp"
 #include "io/cgal_kd_tree_index.hpp"
 #include "io/point_cloud_normals.hpp"
-
-#include <algorithm>
-#include <cmath>
-#include <iomanip>
-#include <iostream>
-#include <thread>
 
 namespace mlslice {
 
@@ -26,8 +26,7 @@ template <class Body>
 void parallel_chunks(std::size_t n, unsigned threads, Body body) {
   if (threads <= 1) return body(std::size_t{0}, n);
   std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([=] { body(n * t / threads, n * (t + 1) / threads); });
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back([=] { body(n * t / threads, n * (t + 1) / threads); });
   for (auto& th : pool) th.join();
 }
 
@@ -97,11 +96,11 @@ int run_bench(const Args& args) {
   std::uint64_t seed = 1;
   bool unsorted = false;
   po::options_description options("Options");
-  options.add_options()("points", po::value(&n)->default_value(100000), "points sampled on the torus")
-      ("queries", po::value(&queries)->default_value(200000), "query points near the surface")
-      ("threads", po::value(&threads), "threads for the multi-thread row (default: all cores)")
-      ("seed", po::value(&seed)->default_value(1), "random seed")
-      ("unsorted", po::bool_switch(&unsorted), "keep the points in sampling order (no spatial sort)");
+  options.add_options()("points", po::value(&n)->default_value(100000), "points sampled on the torus")(
+      "queries", po::value(&queries)->default_value(200000), "query points near the surface")(
+      "threads", po::value(&threads), "threads for the multi-thread row (default: all cores)")(
+      "seed", po::value(&seed)->default_value(1), "random seed")("unsorted", po::bool_switch(&unsorted),
+                                                                 "keep the points in sampling order (no spatial sort)");
   po::positional_options_description positional;
   po::variables_map vm;
   if (!parse_command(args, "mlslice bench [--points N] [--queries Q] [--threads T]",
@@ -150,9 +149,11 @@ int run_bench(const Args& args) {
             << " s\n\n";
   std::cout << "one thread, microseconds per query (M/s in brackets)\n";
   std::cout << std::left << std::setw(34) << "row" << std::right << std::setw(18) << "kdtree (baseline)"
-            << std::setw(18) << "grid" << std::setw(14) << "kdtree/grid" << "\n";
-  for (const auto& [label, q] : {std::pair<const char*, const std::vector<Eigen::Vector3d>*>{"random order", &random_order},
-                                 {"slice order", &slice_order}}) {
+            << std::setw(18) << "grid" << std::setw(14) << "kdtree/grid"
+            << "\n";
+  for (const auto& [label, q] :
+       {std::pair<const char*, const std::vector<Eigen::Vector3d>*>{"random order", &random_order},
+        {"slice order", &slice_order}}) {
     const Rates a = measure(kdtree, on_kd, *q, 1);
     const Rates b = measure(grid, on_grid, *q, 1);
     auto row = [&](const std::string& name, double x, double y) {
@@ -174,8 +175,8 @@ int run_bench(const Args& args) {
   }
   const Rates one = measure(grid, on_grid, slice_order, 1);
   const Rates many = measure(grid, on_grid, slice_order, threads);
-  std::cout << "\ngrid, slice order, g + grad g: 1 thread " << std::setprecision(2) << 1.0 / one.grad_us
-            << " M/s, " << threads << " threads " << threads / many.grad_us << " M/s, speedup "
+  std::cout << "\ngrid, slice order, g + grad g: 1 thread " << std::setprecision(2) << 1.0 / one.grad_us << " M/s, "
+            << threads << " threads " << threads / many.grad_us << " M/s, speedup "
             << one.grad_us * threads / many.grad_us << "x\n";
   if (checksum_sink == 12345.678) std::cout << "";  // never true; uses the sink
   return 0;

@@ -1,15 +1,15 @@
 // mlslice info FILE [--json]: validates a cloud as a slice would and reports it, with a
 // projection of up to --probe samples onto the MLS surface.
+#include <algorithm>
+#include <array>
+#include <iomanip>
+#include <iostream>
+
 #include "apps/command_line.hpp"
 #include "apps/input_options.hpp"
 #include "apps/timer.hpp"
 #include "core/mls_projection.hpp"
 #include "io/json_writer.hpp"
-
-#include <algorithm>
-#include <array>
-#include <iomanip>
-#include <iostream>
 
 namespace mlslice {
 
@@ -55,11 +55,16 @@ const ProjectionStatus kStatuses[] = {ProjectionStatus::Converged, ProjectionSta
 
 const char* status_key(ProjectionStatus s) {
   switch (s) {
-    case ProjectionStatus::Converged: return "converged";
-    case ProjectionStatus::NoNeighbours: return "no_neighbours";
-    case ProjectionStatus::NoNormal: return "no_normal";
-    case ProjectionStatus::NotConverged: return "not_converged";
-    case ProjectionStatus::FalseSheet: return "false_sheet";
+    case ProjectionStatus::Converged:
+      return "converged";
+    case ProjectionStatus::NoNeighbours:
+      return "no_neighbours";
+    case ProjectionStatus::NoNormal:
+      return "no_normal";
+    case ProjectionStatus::NotConverged:
+      return "not_converged";
+    case ProjectionStatus::FalseSheet:
+      return "false_sheet";
   }
   return "unknown";
 }
@@ -122,8 +127,8 @@ void print_text(const PreparedInput& in, const ProbeReport& probe, double total)
   o << "projection  " << probe.samples << " samples: " << probe.by_status[0] << " converged";
   for (std::size_t s = 1; s < probe.by_status.size(); ++s)
     if (probe.by_status[s] > 0) o << ", " << probe.by_status[s] << " " << to_string(kStatuses[s]);
-  o << "; " << std::setprecision(3) << probe.mean_iterations << " iterations on average, move mean "
-    << probe.mean_move << " h, max " << probe.max_move << " h\n";
+  o << "; " << std::setprecision(3) << probe.mean_iterations << " iterations on average, move mean " << probe.mean_move
+    << " h, max " << probe.max_move << " h\n";
   o << "timing      ";
   for (const auto& [stage, s] : in.timing) o << stage << " " << std::setprecision(3) << s << " s, ";
   o << "total " << total << " s\n";
@@ -137,9 +142,9 @@ int run_info(const Args& args) {
   bool json = false;
   std::size_t probes = 2000;
   po::options_description options("Options");
-  options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")
-      ("json", po::bool_switch(&json), "print one JSON object on stdout")
-      ("probe", po::value(&probes)->default_value(2000), "samples projected onto the surface for the report");
+  options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")(
+      "json", po::bool_switch(&json), "print one JSON object on stdout")(
+      "probe", po::value(&probes)->default_value(2000), "samples projected onto the surface for the report");
   options.add(input_options_description(input));
   po::positional_options_description positional;
   positional.add("input", 1);
@@ -155,8 +160,10 @@ int run_info(const Args& args) {
   Timer t;
   const ProbeReport probe = probe_projection(in, probes);
   in.timing.emplace_back("projection", t.lap());
-  if (json) print_json(in, probe, total.seconds());
-  else print_text(in, probe, total.seconds());
+  if (json)
+    print_json(in, probe, total.seconds());
+  else
+    print_text(in, probe, total.seconds());
   return 0;
 }
 

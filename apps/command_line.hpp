@@ -1,10 +1,9 @@
 #pragma once
 // Parsing of one command's arguments with Boost.Program_options, and --help.
-#include "apps/commands.hpp"
-
 #include <boost/program_options.hpp>
-
 #include <string>
+
+#include "apps/commands.hpp"
 
 namespace mlslice {
 

@@ -1,11 +1,11 @@
 // mlslice sample SHAPE -n N -o FILE: point clouds on analytic surfaces with exact normals.
+#include <iostream>
+
 #include "apps/command_line.hpp"
 #include "core/analytic_shape.hpp"
 #include "core/input_error.hpp"
 #include "io/point_format.hpp"
 #include "io/write_point_cloud.hpp"
-
-#include <iostream>
 
 namespace mlslice {
 
@@ -18,15 +18,15 @@ int run_sample(const Args& args) {
   std::uint64_t seed = 1;
   bool no_normals = false, list = false, single = false;
   po::options_description options("Options");
-  options.add_options()("shape", po::value(&shape_arg), "shape name (see --list)")
-      ("points,n", po::value(&n)->default_value(20000), "number of points")
-      ("output,o", po::value(&output), "output file (.ply binary, .xyz, .pwn or .off)")
-      ("format", po::value(&format_arg), "output format (default: from the extension)")
-      ("noise", po::value(&noise)->default_value(0.0), "standard deviation of isotropic Gaussian noise, mm")
-      ("seed", po::value(&seed)->default_value(1), "random seed (same seed, same file)")
-      ("no-normals", po::bool_switch(&no_normals), "write points only")
-      ("float", po::bool_switch(&single), "PLY: write float32 instead of float64 (half the size)")
-      ("list", po::bool_switch(&list), "list the shapes and exit");
+  options.add_options()("shape", po::value(&shape_arg), "shape name (see --list)")(
+      "points,n", po::value(&n)->default_value(20000), "number of points")(
+      "output,o", po::value(&output), "output file (.ply binary, .xyz, .pwn or .off)")(
+      "format", po::value(&format_arg), "output format (default: from the extension)")(
+      "noise", po::value(&noise)->default_value(0.0), "standard deviation of isotropic Gaussian noise, mm")(
+      "seed", po::value(&seed)->default_value(1), "random seed (same seed, same file)")(
+      "no-normals", po::bool_switch(&no_normals), "write points only")(
+      "float", po::bool_switch(&single), "PLY: write float32 instead of float64 (half the size)")(
+      "list", po::bool_switch(&list), "list the shapes and exit");
   po::positional_options_description positional;
   positional.add("shape", 1);
   po::variables_map vm;
@@ -39,8 +39,8 @@ int run_sample(const Args& args) {
     for (ShapeKind k : all_shape_kinds()) {
       const auto s = make_shape(k);
       const BoundingBox b = s->bounds();
-      std::cout << shape_name(k) << "  genus " << s->genus() << ", size " << b.extent().x() << " x "
-                << b.extent().y() << " x " << b.extent().z() << " mm\n";
+      std::cout << shape_name(k) << "  genus " << s->genus() << ", size " << b.extent().x() << " x " << b.extent().y()
+                << " x " << b.extent().z() << " mm\n";
     }
     return 0;
   }

@@ -1,5 +1,7 @@
 #include "apps/input_options.hpp"
 
+#include <cmath>
+
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
 #include "core/spatial_sort.hpp"
@@ -8,25 +10,22 @@
 #include "io/cgal_kd_tree_index.hpp"
 #include "io/read_point_cloud.hpp"
 
-#include <cmath>
-
 namespace mlslice {
 
 namespace po = boost::program_options;
 
 po::options_description input_options_description(InputOptions& o) {
   po::options_description d("Input options");
-  d.add_options()
-      ("format", po::value(&o.format), "input format: ply, xyz, pwn or off (default: from the extension)")
-      ("scale", po::value(&o.scale)->default_value(1.0), "multiply coordinates by S (after --units)")
-      ("units", po::value(&o.units)->default_value("mm"), "units of the input: mm, inch or m (output is mm)")
-      ("normals", po::value(&o.normals)->default_value("auto"),
-       "auto (the file's if it has them, else estimate), file, or estimate")
-      ("normal-k", po::value(&o.normal_k)->default_value(18), "neighbours for normal estimation")
-      ("normal-fit", po::value(&o.normal_fit)->default_value("jet"), "normal estimation: jet or pca")
-      ("mls-h", po::value(&o.mls_h), "MLS Gaussian width h in mm (default: 2 x average spacing)")
-      ("index", po::value(&o.index)->default_value("grid"),
-       "neighbour search: grid (cell-sorted uniform grid) or kdtree (CGAL)");
+  d.add_options()("format", po::value(&o.format), "input format: ply, xyz, pwn or off (default: from the extension)")(
+      "scale", po::value(&o.scale)->default_value(1.0), "multiply coordinates by S (after --units)")(
+      "units", po::value(&o.units)->default_value("mm"), "units of the input: mm, inch or m (output is mm)")(
+      "normals", po::value(&o.normals)->default_value("auto"),
+      "auto (the file's if it has them, else estimate), file, or estimate")(
+      "normal-k", po::value(&o.normal_k)->default_value(18), "neighbours for normal estimation")(
+      "normal-fit", po::value(&o.normal_fit)->default_value("jet"), "normal estimation: jet or pca")(
+      "mls-h", po::value(&o.mls_h), "MLS Gaussian width h in mm (default: 2 x average spacing)")(
+      "index", po::value(&o.index)->default_value("grid"),
+      "neighbour search: grid (cell-sorted uniform grid) or kdtree (CGAL)");
   return d;
 }
 
@@ -34,10 +33,14 @@ namespace {
 
 double unit_factor(const InputOptions& o) {
   double f;
-  if (o.units == "mm") f = 1.0;
-  else if (o.units == "inch") f = 25.4;
-  else if (o.units == "m") f = 1000.0;
-  else throw InputError("--units: '" + o.units + "', expected mm, inch or m");
+  if (o.units == "mm")
+    f = 1.0;
+  else if (o.units == "inch")
+    f = 25.4;
+  else if (o.units == "m")
+    f = 1000.0;
+  else
+    throw InputError("--units: '" + o.units + "', expected mm, inch or m");
   if (!(std::isfinite(o.scale) && o.scale > 0))
     throw InputError("--scale: " + std::to_string(o.scale) + ", expected a positive number");
   return f * o.scale;
@@ -52,8 +55,7 @@ void check_options(const InputOptions& o) {
     throw InputError("--normal-k: " + std::to_string(o.normal_k) + ", expected 3 to 1000");
   if (o.mls_h < 0 || !std::isfinite(o.mls_h))
     throw InputError("--mls-h: " + std::to_string(o.mls_h) + ", expected a positive length in mm");
-  if (o.index != "grid" && o.index != "kdtree")
-    throw InputError("--index: '" + o.index + "', expected grid or kdtree");
+  if (o.index != "grid" && o.index != "kdtree") throw InputError("--index: '" + o.index + "', expected grid or kdtree");
   if (!o.format.empty() && !parse_point_format(o.format))
     throw InputError("--format: '" + o.format + "', expected ply, xyz, pwn or off");
 }
@@ -86,8 +88,8 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
   in.timing.emplace_back("validate", timer.lap());
 
   if (estimate) {
-    in.normal_report =
-        estimate_normals(in.cloud, static_cast<std::size_t>(o.normal_k), o.normal_fit == "pca" ? NormalFit::Pca : NormalFit::Jet);
+    in.normal_report = estimate_normals(in.cloud, static_cast<std::size_t>(o.normal_k),
+                                        o.normal_fit == "pca" ? NormalFit::Pca : NormalFit::Jet);
     in.normals_estimated = true;
   }
   in.timing.emplace_back("normals", timer.lap());
@@ -100,8 +102,10 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
 
   const double cutoff = MlsKernel{in.h}.cutoff();
   spatial_sort(in.cloud, cutoff);  // neighbours close in memory: about 2x faster evaluation
-  if (o.index == "kdtree") in.index = std::make_unique<CgalKdTreeIndex>(in.cloud.points);
-  else in.index = std::make_unique<UniformGridIndex>(in.cloud.points, cutoff);
+  if (o.index == "kdtree")
+    in.index = std::make_unique<CgalKdTreeIndex>(in.cloud.points);
+  else
+    in.index = std::make_unique<UniformGridIndex>(in.cloud.points, cutoff);
   in.surface = std::make_unique<MlsSurface>(in.cloud, *in.index, in.h);
   in.timing.emplace_back("index", timer.lap());
   return in;

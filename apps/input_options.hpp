@@ -2,17 +2,16 @@
 // The input options shared by every command that reads points (info, and later analyze
 // and slice): --format --scale --units --normals --normal-k --normal-fit --mls-h --index,
 // and the preparation they drive: read, scale, validate, normals, spacing, h, index.
-#include "core/mls_surface.hpp"
-#include "io/point_cloud_normals.hpp"
-#include "io/point_format.hpp"
-
 #include <boost/program_options.hpp>
-
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/mls_surface.hpp"
+#include "io/point_cloud_normals.hpp"
+#include "io/point_format.hpp"
 
 namespace mlslice {
 
@@ -21,14 +20,14 @@ namespace mlslice {
 constexpr double kAutoHFactor = 2.0;
 
 struct InputOptions {
-  std::string format;        // empty: from the extension
+  std::string format;  // empty: from the extension
   double scale = 1.0;
-  std::string units = "mm";  // mm | inch | m
+  std::string units = "mm";      // mm | inch | m
   std::string normals = "auto";  // auto | file | estimate
   int normal_k = 18;
   std::string normal_fit = "jet";  // jet | pca
-  double mls_h = 0.0;        // 0: automatic
-  std::string index = "grid";  // grid | kdtree
+  double mls_h = 0.0;              // 0: automatic
+  std::string index = "grid";      // grid | kdtree
 };
 
 boost::program_options::options_description input_options_description(InputOptions& options);

@@ -1,12 +1,11 @@
 // mlslice: slices point clouds on their MLS surface. This file dispatches the commands
 // and owns the exit codes: 0 success, 1 bad input or usage, 2 internal error.
+#include <boost/program_options.hpp>
+#include <iostream>
+
 #include "apps/command_line.hpp"
 #include "apps/commands.hpp"
 #include "core/input_error.hpp"
-
-#include <boost/program_options.hpp>
-
-#include <iostream>
 
 namespace mlslice {
 

@@ -2,6 +2,10 @@
 # the layering test in tests/ fails if anything here includes CGAL, Clipper, io/ or toolpath/.
 add_library(mlslice_core
   analytic_shape.cpp
+  contour_march.cpp
+  critical_entities.cpp
+  critical_points.cpp
+  height_function.cpp
   mls_evaluate.cpp
   mls_surface.cpp
   mls_projection.cpp

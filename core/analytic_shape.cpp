@@ -1,7 +1,6 @@
 #include "core/analytic_shape.hpp"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -309,9 +308,7 @@ class PiecewiseShape : public AnalyticShape {
  public:
   double area() const override { return area_; }
   double distance(const Vector3d& p) const override { return pieces_distance(pieces_, p); }
-  void sample_one(Random& rng, Vector3d& p, Vector3d& n) const override {
-    sample_pieces(pieces_, area_, rng, p, n);
-  }
+  void sample_one(Random& rng, Vector3d& p, Vector3d& n) const override { sample_pieces(pieces_, area_, rng, p, n); }
 
  protected:
   void set_pieces(std::vector<Piece> pieces) {
@@ -389,14 +386,22 @@ std::vector<ShapeKind> all_shape_kinds() {
 
 std::string shape_name(ShapeKind kind) {
   switch (kind) {
-    case ShapeKind::Sphere: return "sphere";
-    case ShapeKind::TorusFlat: return "torus-flat";
-    case ShapeKind::TorusStanding: return "torus-standing";
-    case ShapeKind::TorusTilted: return "torus-tilted";
-    case ShapeKind::DoubleTorus: return "double-torus";
-    case ShapeKind::TrefoilTube: return "trefoil";
-    case ShapeKind::Box: return "box";
-    case ShapeKind::BoxWithHole: return "box-hole";
+    case ShapeKind::Sphere:
+      return "sphere";
+    case ShapeKind::TorusFlat:
+      return "torus-flat";
+    case ShapeKind::TorusStanding:
+      return "torus-standing";
+    case ShapeKind::TorusTilted:
+      return "torus-tilted";
+    case ShapeKind::DoubleTorus:
+      return "double-torus";
+    case ShapeKind::TrefoilTube:
+      return "trefoil";
+    case ShapeKind::Box:
+      return "box";
+    case ShapeKind::BoxWithHole:
+      return "box-hole";
   }
   return "unknown";
 }
@@ -409,14 +414,22 @@ std::optional<ShapeKind> parse_shape_kind(const std::string& name) {
 
 std::unique_ptr<AnalyticShape> make_shape(ShapeKind kind) {
   switch (kind) {
-    case ShapeKind::Sphere: return std::make_unique<Sphere>();
-    case ShapeKind::TorusFlat: return std::make_unique<Torus>(kind, Eigen::Matrix3d::Identity());
-    case ShapeKind::TorusStanding: return std::make_unique<Torus>(kind, rotation_xy(0.0, kPi / 2));
-    case ShapeKind::TorusTilted: return std::make_unique<Torus>(kind, rotation_xy(0.5, 0.3));
-    case ShapeKind::DoubleTorus: return std::make_unique<DoubleTorus>();
-    case ShapeKind::TrefoilTube: return std::make_unique<TrefoilTube>();
-    case ShapeKind::Box: return std::make_unique<Box>();
-    case ShapeKind::BoxWithHole: return std::make_unique<BoxWithHole>();
+    case ShapeKind::Sphere:
+      return std::make_unique<Sphere>();
+    case ShapeKind::TorusFlat:
+      return std::make_unique<Torus>(kind, Eigen::Matrix3d::Identity());
+    case ShapeKind::TorusStanding:
+      return std::make_unique<Torus>(kind, rotation_xy(0.0, kPi / 2));
+    case ShapeKind::TorusTilted:
+      return std::make_unique<Torus>(kind, rotation_xy(0.5, 0.3));
+    case ShapeKind::DoubleTorus:
+      return std::make_unique<DoubleTorus>();
+    case ShapeKind::TrefoilTube:
+      return std::make_unique<TrefoilTube>();
+    case ShapeKind::Box:
+      return std::make_unique<Box>();
+    case ShapeKind::BoxWithHole:
+      return std::make_unique<BoxWithHole>();
   }
   return nullptr;
 }
@@ -427,8 +440,7 @@ PointCloud sample_shape(const AnalyticShape& shape, std::size_t n, double noise_
   cloud.normals.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     shape.sample_one(rng, cloud.points[i], cloud.normals[i]);
-    if (noise_sigma > 0)
-      cloud.points[i] += noise_sigma * Vector3d(rng.normal(), rng.normal(), rng.normal());
+    if (noise_sigma > 0) cloud.points[i] += noise_sigma * Vector3d(rng.normal(), rng.normal(), rng.normal());
   }
   return cloud;
 }

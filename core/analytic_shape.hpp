@@ -2,13 +2,13 @@
 // Analytic closed surfaces with exact normals and exact distance, used as fixtures by
 // `mlslice sample` and by the tests (critical points, contour counts, accuracy).
 // All sizes are in millimetres and every shape is centred on the origin.
-#include "core/point_cloud.hpp"
-#include "core/random.hpp"
-
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/point_cloud.hpp"
+#include "core/random.hpp"
 
 namespace mlslice {
 

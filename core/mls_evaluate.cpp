@@ -21,9 +21,12 @@ namespace mlslice {
 
 const char* to_string(MlsStatus status) {
   switch (status) {
-    case MlsStatus::Ok: return "ok";
-    case MlsStatus::NoNeighbours: return "no sample within the cutoff radius";
-    case MlsStatus::NoNormal: return "the weighted normals cancel (Eq. 3 undefined)";
+    case MlsStatus::Ok:
+      return "ok";
+    case MlsStatus::NoNeighbours:
+      return "no sample within the cutoff radius";
+    case MlsStatus::NoNormal:
+      return "the weighted normals cancel (Eq. 3 undefined)";
   }
   return "unknown";
 }
@@ -160,8 +163,8 @@ MlsLocal<T> evaluate_mls(const Vec3<T>& x, const std::vector<std::uint32_t>& nei
 }
 
 template MlsLocal<double> evaluate_mls<double>(const Vec3<double>&, const std::vector<std::uint32_t>&,
-                                               const std::vector<Eigen::Vector3d>&,
-                                               const std::vector<Eigen::Vector3d>&, const MlsKernel&, MlsOrder);
+                                               const std::vector<Eigen::Vector3d>&, const std::vector<Eigen::Vector3d>&,
+                                               const MlsKernel&, MlsOrder);
 template MlsLocal<long double> evaluate_mls<long double>(const Vec3<long double>&, const std::vector<std::uint32_t>&,
                                                          const std::vector<Eigen::Vector3d>&,
                                                          const std::vector<Eigen::Vector3d>&, const MlsKernel&,

@@ -2,12 +2,11 @@
 // g(x) of Eq. (2), with n(x) of Eq. (3), and its exact gradient and Hessian, evaluated
 // over a given neighbour set. This is the arithmetic kernel of MlsSurface; it is a
 // template so that the derivative tests can run it in long double.
-#include "core/mls_kernel.hpp"
-
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <vector>
+
+#include "core/mls_kernel.hpp"
 
 namespace mlslice {
 
@@ -26,13 +25,13 @@ struct MlsLocal {
   using Vec3 = Eigen::Matrix<T, 3, 1>;
   using Mat3 = Eigen::Matrix<T, 3, 3>;
   MlsStatus status = MlsStatus::NoNeighbours;
-  T g = 0;                         // Eq. (2)
-  Vec3 grad = Vec3::Zero();        // ∇g       (order >= Gradient)
-  Mat3 hess = Mat3::Zero();        // H(g)     (order == Hessian)
-  Vec3 n = Vec3::Zero();           // n(x), Eq. (3)
-  Vec3 centroid = Vec3::Zero();    // Σ θ_i q_i / Σ θ_i
-  T weight_sum = 0;                // Σ θ_i
-  int neighbours = 0;              // samples with θ_i > 0
+  T g = 0;                       // Eq. (2)
+  Vec3 grad = Vec3::Zero();      // ∇g       (order >= Gradient)
+  Mat3 hess = Mat3::Zero();      // H(g)     (order == Hessian)
+  Vec3 n = Vec3::Zero();         // n(x), Eq. (3)
+  Vec3 centroid = Vec3::Zero();  // Σ θ_i q_i / Σ θ_i
+  T weight_sum = 0;              // Σ θ_i
+  int neighbours = 0;            // samples with θ_i > 0
 };
 
 // Evaluates at x using the samples `neighbours` (indices into points/normals). Samples

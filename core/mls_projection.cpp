@@ -7,11 +7,16 @@ namespace mlslice {
 
 const char* to_string(ProjectionStatus status) {
   switch (status) {
-    case ProjectionStatus::Converged: return "converged";
-    case ProjectionStatus::NoNeighbours: return "no sample within the cutoff radius";
-    case ProjectionStatus::NoNormal: return "the weighted normals cancel";
-    case ProjectionStatus::NotConverged: return "did not converge";
-    case ProjectionStatus::FalseSheet: return "stopped on the false zero sheet of g";
+    case ProjectionStatus::Converged:
+      return "converged";
+    case ProjectionStatus::NoNeighbours:
+      return "no sample within the cutoff radius";
+    case ProjectionStatus::NoNormal:
+      return "the weighted normals cancel";
+    case ProjectionStatus::NotConverged:
+      return "did not converge";
+    case ProjectionStatus::FalseSheet:
+      return "stopped on the false zero sheet of g";
   }
   return "unknown";
 }

@@ -20,9 +20,9 @@ enum class ProjectionStatus { Converged, NoNeighbours, NoNormal, NotConverged, F
 const char* to_string(ProjectionStatus status);
 
 struct ProjectionOptions {
-  int max_iterations = 60;      // both phases together
-  double tolerance = 1e-10;     // final Newton step, relative to h
-  double max_step_factor = 0.5; // cap on each step, relative to h
+  int max_iterations = 60;       // both phases together
+  double tolerance = 1e-10;      // final Newton step, relative to h
+  double max_step_factor = 0.5;  // cap on each step, relative to h
 };
 
 struct Projection {

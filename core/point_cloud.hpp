@@ -1,7 +1,6 @@
 #pragma once
 // A point set with optional per-point normals (the input of the MLS surface).
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <vector>
 

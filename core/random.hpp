@@ -8,10 +8,10 @@ namespace mlslice {
 class Random {
  public:
   explicit Random(std::uint64_t seed);
-  std::uint64_t next_u64();    // xoshiro256**
-  double uniform();            // [0, 1)
+  std::uint64_t next_u64();  // xoshiro256**
+  double uniform();          // [0, 1)
   double uniform(double lo, double hi);
-  double normal();             // standard normal (Marsaglia polar method)
+  double normal();  // standard normal (Marsaglia polar method)
 
  private:
   std::uint64_t s_[4];

@@ -19,8 +19,8 @@ UniformGridIndex::UniformGridIndex(const std::vector<Eigen::Vector3d>& points, d
   constexpr double kMaxCells = 16777216.0;
   cell_ = cell;
   while (true) {
-    const double cells = (std::floor(ext.x() / cell_) + 1) * (std::floor(ext.y() / cell_) + 1) *
-                         (std::floor(ext.z() / cell_) + 1);
+    const double cells =
+        (std::floor(ext.x() / cell_) + 1) * (std::floor(ext.y() / cell_) + 1) * (std::floor(ext.z() / cell_) + 1);
     if (cells <= kMaxCells) break;
     cell_ *= std::cbrt(cells / kMaxCells) * 1.01;
   }

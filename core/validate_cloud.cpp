@@ -1,11 +1,10 @@
 #include "core/validate_cloud.hpp"
 
-#include "core/input_error.hpp"
-
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <sstream>
+
+#include "core/input_error.hpp"
 
 namespace mlslice {
 
@@ -45,8 +44,8 @@ void validate_cloud(const PointCloud& cloud, const std::string& source) {
     }
   }
   if (n < kMinSurfacePoints)
-    fail(source, std::to_string(n) + " points, expected at least " + std::to_string(kMinSurfacePoints) +
-                     " for a surface");
+    fail(source,
+         std::to_string(n) + " points, expected at least " + std::to_string(kMinSurfacePoints) + " for a surface");
 
   // Shape of the cloud: principal extents from the covariance.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -61,10 +60,8 @@ void validate_cloud(const PointCloud& cloud, const std::string& source) {
   const double scale = std::max(1.0, mean.cwiseAbs().maxCoeff());
   if (big <= 1e-12 * scale) fail(source, "all " + std::to_string(n) + " points coincide, expected a surface");
   const double rel = 1e-9;  // thinner than this relative to the largest extent is flat
-  if (std::sqrt(ev[1]) <= rel * big)
-    fail(source, "all points lie on a line, expected a closed surface");
-  if (std::sqrt(ev[0]) <= rel * big)
-    fail(source, "all points lie on a plane, expected a closed surface");
+  if (std::sqrt(ev[1]) <= rel * big) fail(source, "all points lie on a line, expected a closed surface");
+  if (std::sqrt(ev[0]) <= rel * big) fail(source, "all points lie on a plane, expected a closed surface");
 }
 
 }  // namespace mlslice

@@ -1,9 +1,9 @@
 #pragma once
 // Checks that a point cloud can define a closed MLS surface, before any work is done on
 // it. Throws InputError with a message that starts with `source` and names the record.
-#include "core/point_cloud.hpp"
-
 #include <string>
+
+#include "core/point_cloud.hpp"
 
 namespace mlslice {
 

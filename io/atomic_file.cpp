@@ -1,13 +1,14 @@
 #include "io/atomic_file.hpp"
 
-#include "core/input_error.hpp"
+#include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <unistd.h>
+
+#include "core/input_error.hpp"
 
 namespace mlslice {
 
@@ -22,8 +23,8 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (fs::is_directory(target, ec)) throw InputError(path_ + ": is a directory, expected an output file name");
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(folder, ec)) throw InputError(path_ + ": folder '" + folder.string() + "' does not exist");
-  temp_ = (folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                     std::to_string(counter++)))
+  temp_ = (folder /
+           ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)))
               .string();
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw InputError(path_ + ": cannot write in '" + folder.string() + "': " + std::strerror(errno));

@@ -1,9 +1,9 @@
 #pragma once
 // SpatialIndex implemented with CGAL's kd-tree and Fuzzy_sphere range query.
-#include "core/spatial_index.hpp"
-
 #include <memory>
 #include <vector>
+
+#include "core/spatial_index.hpp"
 
 namespace mlslice {
 
@@ -14,8 +14,7 @@ class CgalKdTreeIndex final : public SpatialIndex {
   CgalKdTreeIndex(const CgalKdTreeIndex&) = delete;
   CgalKdTreeIndex& operator=(const CgalKdTreeIndex&) = delete;
 
-  void radius_search(const Eigen::Vector3d& centre, double radius,
-                     std::vector<std::uint32_t>& out) const override;
+  void radius_search(const Eigen::Vector3d& centre, double radius, std::vector<std::uint32_t>& out) const override;
 
  private:
   struct Impl;

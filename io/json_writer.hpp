@@ -2,7 +2,6 @@
 // A small streaming JSON writer for reports: objects, arrays, strings (escaped), finite
 // numbers (shortest round-trip form; NaN and Inf are written as null).
 #include <Eigen/Core>
-
 #include <ostream>
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
 #include "io/ply_header.hpp"
 
-#include "core/input_error.hpp"
-
 #include <sstream>
+
+#include "core/input_error.hpp"
 
 namespace mlslice {
 
@@ -11,8 +11,7 @@ namespace {
 int scalar_size(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
   if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32")
     return 4;
   if (type == "double" || type == "float64") return 8;
   return 0;
@@ -73,10 +72,14 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
     if (word == "format") {
       std::string enc, version;
       in >> enc >> version;
-      if (enc == "ascii") header.encoding = PlyEncoding::Ascii;
-      else if (enc == "binary_little_endian") header.encoding = PlyEncoding::BinaryLittleEndian;
-      else if (enc == "binary_big_endian") header.encoding = PlyEncoding::BinaryBigEndian;
-      else fail("unknown PLY format '" + enc + "', expected ascii, binary_little_endian or binary_big_endian");
+      if (enc == "ascii")
+        header.encoding = PlyEncoding::Ascii;
+      else if (enc == "binary_little_endian")
+        header.encoding = PlyEncoding::BinaryLittleEndian;
+      else if (enc == "binary_big_endian")
+        header.encoding = PlyEncoding::BinaryBigEndian;
+      else
+        fail("unknown PLY format '" + enc + "', expected ascii, binary_little_endian or binary_big_endian");
       saw_format = true;
     } else if (word == "element") {
       PlyElement e;

@@ -11,9 +11,9 @@ enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
 struct PlyProperty {
   std::string name;
-  int size = 0;             // bytes of a scalar property, or of each list item
+  int size = 0;  // bytes of a scalar property, or of each list item
   bool is_list = false;
-  int count_size = 0;       // bytes of a list's count
+  int count_size = 0;  // bytes of a list's count
 };
 
 struct PlyElement {
@@ -21,7 +21,7 @@ struct PlyElement {
   std::uint64_t count = 0;
   std::vector<PlyProperty> properties;
   bool fixed_size() const;
-  std::uint64_t record_size() const;  // bytes per record when fixed_size()
+  std::uint64_t record_size() const;                // bytes per record when fixed_size()
   int index_of(const std::string& property) const;  // -1 if absent
 };
 

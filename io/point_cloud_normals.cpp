@@ -33,7 +33,8 @@ NormalEstimate estimate_normals(PointCloud& cloud, std::size_t k, NormalFit fit)
   std::vector<Vector> nrm(pts.size(), Vector(0, 0, 0));
   std::vector<std::size_t> idx(pts.size());
   std::iota(idx.begin(), idx.end(), std::size_t{0});
-  const auto params = CGAL::parameters::point_map(CGAL::make_property_map(pts)).normal_map(CGAL::make_property_map(nrm));
+  const auto params =
+      CGAL::parameters::point_map(CGAL::make_property_map(pts)).normal_map(CGAL::make_property_map(nrm));
   k = std::min(k, pts.size() - 1);
   if (fit == NormalFit::Jet)
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(idx, static_cast<unsigned>(k), params);

@@ -1,17 +1,17 @@
 #pragma once
 // Normal estimation, orientation and average spacing (CGAL Point Set Processing).
-#include "core/point_cloud.hpp"
-
 #include <cstddef>
+
+#include "core/point_cloud.hpp"
 
 namespace mlslice {
 
 enum class NormalFit { Jet, Pca };
 
 struct NormalEstimate {
-  std::size_t components = 0;   // MST orientation passes needed (one per connected part)
-  std::size_t flipped = 0;      // components whose normals were flipped by the outward rule
-  std::size_t unoriented = 0;   // points no orientation pass reached
+  std::size_t components = 0;  // MST orientation passes needed (one per connected part)
+  std::size_t flipped = 0;     // components whose normals were flipped by the outward rule
+  std::size_t unoriented = 0;  // points no orientation pass reached
 };
 
 // Replaces cloud.normals: fit (jet or PCA over k neighbours), orient consistently with

@@ -1,19 +1,23 @@
 #include "io/point_format.hpp"
 
-#include "core/input_error.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+
+#include "core/input_error.hpp"
 
 namespace mlslice {
 
 std::string format_name(PointFormat format) {
   switch (format) {
-    case PointFormat::Ply: return "ply";
-    case PointFormat::Xyz: return "xyz";
-    case PointFormat::Pwn: return "pwn";
-    case PointFormat::Off: return "off";
+    case PointFormat::Ply:
+      return "ply";
+    case PointFormat::Xyz:
+      return "xyz";
+    case PointFormat::Pwn:
+      return "pwn";
+    case PointFormat::Off:
+      return "off";
   }
   return "unknown";
 }

@@ -1,9 +1,5 @@
 #include "io/read_point_cloud.hpp"
 
-#include "core/input_error.hpp"
-#include "io/ply_header.hpp"
-#include "io/text_records.hpp"
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_off_points.h>
 #include <CGAL/IO/read_ply_points.h>
@@ -14,6 +10,10 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+
+#include "core/input_error.hpp"
+#include "io/ply_header.hpp"
+#include "io/text_records.hpp"
 
 namespace mlslice {
 
@@ -67,8 +67,10 @@ void check_ply_data(const std::string& bytes, const PlyHeader& header, const std
   for (const PlyElement& e : header.elements) {
     if (&e == vertex) break;
     skip_records += e.count;
-    if (e.fixed_size() && offset_known) offset += e.count * e.record_size();
-    else offset_known = false;
+    if (e.fixed_size() && offset_known)
+      offset += e.count * e.record_size();
+    else
+      offset_known = false;
   }
   const std::uint64_t available = bytes.size() > offset ? bytes.size() - offset : 0;
   if (header.encoding == PlyEncoding::Ascii) {

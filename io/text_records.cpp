@@ -1,10 +1,10 @@
 #include "io/text_records.hpp"
 
-#include "core/input_error.hpp"
-
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+
+#include "core/input_error.hpp"
 
 namespace mlslice {
 

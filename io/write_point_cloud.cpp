@@ -1,10 +1,10 @@
 #include "io/write_point_cloud.hpp"
 
-#include "core/input_error.hpp"
-#include "io/atomic_file.hpp"
-
 #include <charconv>
 #include <cstring>
+
+#include "core/input_error.hpp"
+#include "io/atomic_file.hpp"
 
 namespace mlslice {
 
@@ -58,10 +58,14 @@ void write_point_cloud(const PointCloud& cloud, const std::string& path, PointFo
   std::ostream& out = file.stream();
   switch (format) {
     case PointFormat::Ply:
-      if (ply_scalar == PlyScalar::Float) write_ply<float>(out, cloud);
-      else write_ply<double>(out, cloud);
+      if (ply_scalar == PlyScalar::Float)
+        write_ply<float>(out, cloud);
+      else
+        write_ply<double>(out, cloud);
       break;
-    case PointFormat::Xyz: write_text_rows(out, cloud, cloud.has_normals()); break;
+    case PointFormat::Xyz:
+      write_text_rows(out, cloud, cloud.has_normals());
+      break;
     case PointFormat::Pwn:
       if (!cloud.has_normals()) throw InputError(path + ": PWN needs normals, the cloud has none");
       write_text_rows(out, cloud, true);

@@ -1,9 +1,9 @@
 #pragma once
 // Writes a point cloud (with normals when it has them), atomically.
+#include <string>
+
 #include "core/point_cloud.hpp"
 #include "io/point_format.hpp"
-
-#include <string>
 
 namespace mlslice {
 

@@ -1,12 +1,11 @@
 // Every bad input of the foundation issue, through the command line: exit status 1, one
 // line "error: <file>: <what>" on stderr, nothing on stdout.
-#include "core/analytic_shape.hpp"
-#include "support/run_command.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <cstring>
 #include <sstream>
+
+#include "core/analytic_shape.hpp"
+#include "support/run_command.hpp"
 
 using namespace mlslice;
 using mlslice::test::run_mlslice;

@@ -1,9 +1,8 @@
-#include "support/run_command.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <sstream>
+
+#include "support/run_command.hpp"
 
 using mlslice::test::run_mlslice;
 namespace test = mlslice::test;
@@ -43,8 +42,8 @@ TEST_CASE("info reports a bundled example, in text and JSON", "[cli]") {
   CHECK(r.out.find("300 samples: 300 converged") != std::string::npos);
   r = run_mlslice({"info", example, "--json", "--probe", "300"});
   REQUIRE(r.status == 0);
-  for (const char* key : {"\"points\": 10000", "\"bbox\":", "\"normals\": \"file\"", "\"average_spacing\":",
-                          "\"h\":", "\"timing_s\":", "\"converged\": 300"})
+  for (const char* key : {"\"points\": 10000", "\"bbox\":", "\"normals\": \"file\"",
+                          "\"average_spacing\":", "\"h\":", "\"timing_s\":", "\"converged\": 300"})
     CHECK(r.out.find(key) != std::string::npos);
 }
 

@@ -1,9 +1,10 @@
 // Exact ∇g and H(g) against central differences in long double, with the neighbour set
 // held fixed, at random points near the samples of several surfaces.
 #include "core/mls_evaluate.hpp"
-#include "support/fixtures.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "support/fixtures.hpp"
 
 using namespace mlslice;
 using Vec3L = Eigen::Matrix<long double, 3, 1>;
@@ -33,8 +34,8 @@ DerivativeErrors check_derivatives(ShapeKind kind, std::size_t n, double noise) 
     const Eigen::Vector3d x = s.cloud.points[i] + rng.uniform(0, 0.5) * s.h * dir.normalized();
     const auto nb = all_within(s.cloud, x, 3.2 * s.h);  // superset: fixed for all the differences
     const Vec3L xl = x.cast<long double>();
-    const auto e = evaluate_mls<long double>(xl, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(),
-                                             MlsOrder::Hessian);
+    const auto e =
+        evaluate_mls<long double>(xl, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(), MlsOrder::Hessian);
     REQUIRE(e.status == MlsStatus::Ok);
     const long double step = 1e-5L * s.h;
     Vec3L fd_grad;
@@ -43,10 +44,10 @@ DerivativeErrors check_derivatives(ShapeKind kind, std::size_t n, double noise) 
       Vec3L xp = xl, xm = xl;
       xp[c] += step;
       xm[c] -= step;
-      const auto ep = evaluate_mls<long double>(xp, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(),
-                                                MlsOrder::Gradient);
-      const auto em = evaluate_mls<long double>(xm, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(),
-                                                MlsOrder::Gradient);
+      const auto ep =
+          evaluate_mls<long double>(xp, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(), MlsOrder::Gradient);
+      const auto em =
+          evaluate_mls<long double>(xm, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(), MlsOrder::Gradient);
       fd_grad[c] = (ep.g - em.g) / (2 * step);
       fd_hess.col(c) = (ep.grad - em.grad) / (2 * step);
     }
@@ -56,8 +57,8 @@ DerivativeErrors check_derivatives(ShapeKind kind, std::size_t n, double noise) 
     worst.hess = std::max(worst.hess, eh);
     ++worst.points;
     // The double-precision path agrees with the long double one.
-    const auto ed = evaluate_mls<double>(x, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(),
-                                         MlsOrder::Hessian);
+    const auto ed =
+        evaluate_mls<double>(x, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(), MlsOrder::Hessian);
     CHECK(std::abs(ed.g - static_cast<double>(e.g)) <= 1e-12 * (1 + std::abs(static_cast<double>(e.g))));
   }
   return worst;
@@ -66,8 +67,8 @@ DerivativeErrors check_derivatives(ShapeKind kind, std::size_t n, double noise) 
 }  // namespace
 
 TEST_CASE("gradient and Hessian of g match central differences", "[mls][derivatives]") {
-  const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusTilted, ShapeKind::DoubleTorus,
-                             ShapeKind::TrefoilTube, ShapeKind::Box);
+  const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusTilted, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube,
+                             ShapeKind::Box);
   const double noise = GENERATE(0.0, 0.05);
   CAPTURE(shape_name(kind), noise);
   const DerivativeErrors e = check_derivatives(kind, 6000, noise);

@@ -1,7 +1,6 @@
 #include "core/mls_kernel.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 using mlslice::MlsKernel;

@@ -1,7 +1,8 @@
 #include "core/mls_projection.hpp"
-#include "support/fixtures.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "support/fixtures.hpp"
 
 using namespace mlslice;
 
@@ -70,8 +71,10 @@ TEST_CASE("projection reaches the true surface from any start within h", "[proje
   const auto s = test::sampled_surface(kind, 20000);
   // Starts anywhere within h of the surface, never ending on the false sheet about h away.
   const double worst = worst_projection(s, s.h, 3000, 1.0);
-  const double kappa_max = kind == ShapeKind::Sphere ? 0.1 : kind == ShapeKind::TorusFlat ? 0.25
-                           : kind == ShapeKind::DoubleTorus ? 0.4 : 1.0 / 3.0;  // 1 / smallest radius
+  const double kappa_max = kind == ShapeKind::Sphere        ? 0.1
+                           : kind == ShapeKind::TorusFlat   ? 0.25
+                           : kind == ShapeKind::DoubleTorus ? 0.4
+                                                            : 1.0 / 3.0;  // 1 / smallest radius
   CAPTURE(worst, s.h);
   CHECK(worst < kappa_max * s.h * s.h);
 }

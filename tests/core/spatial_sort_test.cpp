@@ -1,10 +1,10 @@
 #include "core/spatial_sort.hpp"
-#include "core/analytic_shape.hpp"
-
-#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
+
+#include "core/analytic_shape.hpp"
 
 using namespace mlslice;
 
@@ -18,8 +18,8 @@ TEST_CASE("spatial sort permutes points with their normals and groups them by ce
   auto pairs = [](const PointCloud& p) {
     std::vector<std::array<double, 6>> v;
     for (std::size_t i = 0; i < p.size(); ++i)
-      v.push_back({p.points[i].x(), p.points[i].y(), p.points[i].z(), p.normals[i].x(), p.normals[i].y(),
-                   p.normals[i].z()});
+      v.push_back(
+          {p.points[i].x(), p.points[i].y(), p.points[i].z(), p.normals[i].x(), p.normals[i].y(), p.normals[i].z()});
     std::sort(v.begin(), v.end());
     return v;
   };

@@ -1,9 +1,9 @@
 #include "core/uniform_grid_index.hpp"
-#include "core/random.hpp"
-
-#include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
+
+#include "core/random.hpp"
 
 using namespace mlslice;
 

@@ -1,10 +1,10 @@
 #include "core/validate_cloud.hpp"
-#include "core/input_error.hpp"
-#include "core/analytic_shape.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <limits>
+
+#include "core/analytic_shape.hpp"
+#include "core/input_error.hpp"
 
 using namespace mlslice;
 
@@ -23,8 +23,7 @@ TEST_CASE("bad clouds are refused with the record named", "[validate]") {
   CHECK_THROWS_WITH(validate_cloud(c, "s.ply"), "s.ply: point 17 of 100: y = nan, expected a finite number");
   c = sphere(100);
   c.points[0].z() = 1e300;
-  CHECK_THROWS_WITH(validate_cloud(c, "s.ply"),
-                    "s.ply: point 1 of 100: z = 1e+300, expected |coordinate| <= 1e+09 mm");
+  CHECK_THROWS_WITH(validate_cloud(c, "s.ply"), "s.ply: point 1 of 100: z = 1e+300, expected |coordinate| <= 1e+09 mm");
   c = sphere(100);
   c.normals[41] = Eigen::Vector3d::Zero();
   CHECK_THROWS_WITH(validate_cloud(c, "s.ply"),

@@ -1,10 +1,10 @@
 #include "io/atomic_file.hpp"
-#include "core/input_error.hpp"
-#include "support/temp_dir.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <fstream>
+
+#include "core/input_error.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace mlslice;
 
@@ -45,7 +45,8 @@ TEST_CASE("a full disk is an error and leaves no file", "[atomic]") {
   // /dev/full accepts the open and fails every write with ENOSPC; a rename over it would
   // need /dev, so we only check that the failed write is caught before the rename.
   std::ofstream probe("/dev/full");
-  if (!probe) SUCCEED("no /dev/full here");
+  if (!probe)
+    SUCCEED("no /dev/full here");
   else {
     probe << std::string(1 << 16, 'x');
     probe.flush();

@@ -1,10 +1,10 @@
 #include "io/cgal_kd_tree_index.hpp"
-#include "core/random.hpp"
-#include "core/uniform_grid_index.hpp"
-
-#include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
+
+#include "core/random.hpp"
+#include "core/uniform_grid_index.hpp"
 
 using namespace mlslice;
 

@@ -1,7 +1,8 @@
 #include "io/point_cloud_normals.hpp"
-#include "core/analytic_shape.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "core/analytic_shape.hpp"
 
 using namespace mlslice;
 

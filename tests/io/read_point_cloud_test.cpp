@@ -1,12 +1,12 @@
 #include "io/read_point_cloud.hpp"
-#include "core/input_error.hpp"
-#include "core/analytic_shape.hpp"
-#include "io/write_point_cloud.hpp"
-#include "support/temp_dir.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <cstring>
+
+#include "core/analytic_shape.hpp"
+#include "core/input_error.hpp"
+#include "io/write_point_cloud.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace mlslice;
 
@@ -79,9 +79,10 @@ TEST_CASE("every writer's output reads back", "[read][write]") {
 
 TEST_CASE("ASCII PLY and XYZ without normals", "[read]") {
   test::TempDir dir;
-  std::string ply = "ply\nformat ascii 1.0\ncomment hi\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n"
-                    "0 0 0\n1 0 0\n0 1 0.5\n";
+  std::string ply =
+      "ply\nformat ascii 1.0\ncomment hi\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0.5\n";
   const ReadPointsResult r = read_point_cloud(dir.write("a.ply", ply));
   CHECK(r.cloud.size() == 3);
   CHECK(!r.normals_in_file);
@@ -119,15 +120,18 @@ TEST_CASE("malformed files give the file, the line and what was expected", "[rea
   std::string huge = ply_binary("float", 20, false);
   huge.replace(huge.find("vertex 20"), 9, "vertex 1099511627776");
   CHECK(msg("k.ply", huge) == "k.ply: the header promises 1099511627776 vertices (12 bytes each), the file holds 20");
-  CHECK(msg("l.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
-                     "z\nend_header\n1 2 3\n4 5\n") == "l.ply:9: expected 3 numbers for a vertex, got 2");
+  CHECK(msg("l.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
+            "z\nend_header\n1 2 3\n4 5\n") == "l.ply:9: expected 3 numbers for a vertex, got 2");
   CHECK(msg("m.off", "OFF\n5 0 0\n1 2 3\n") == "m.off: the header promises 5 vertices, the file holds 1");
-  CHECK(msg("n.obj", "v 1 2 3\n") == "n.obj: unknown extension 'obj', expected .ply, .xyz, .pwn or .off (or give --format)");
+  CHECK(msg("n.obj", "v 1 2 3\n") ==
+        "n.obj: unknown extension 'obj', expected .ply, .xyz, .pwn or .off (or give --format)");
 }
 
 TEST_CASE("missing files, folders and empty files are named", "[read]") {
   test::TempDir dir;
   CHECK_THROWS_WITH(read_point_cloud(dir.file("none.ply")), dir.file("none.ply") + ": no such file");
   CHECK_THROWS_WITH(read_point_cloud(dir.path()), dir.path() + ": is a directory, expected a point-cloud file");
-  CHECK_THROWS_WITH(read_point_cloud(dir.write("e.xyz", "")), dir.file("e.xyz") + ": file is empty, expected a point cloud");
+  CHECK_THROWS_WITH(read_point_cloud(dir.write("e.xyz", "")),
+                    dir.file("e.xyz") + ": file is empty, expected a point cloud");
 }

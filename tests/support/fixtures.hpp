@@ -1,12 +1,12 @@
 #pragma once
 // Sampled analytic surfaces with a brute-force neighbour search, for core/ tests that
 // must not depend on io/.
+#include <cmath>
+#include <memory>
+
 #include "core/analytic_shape.hpp"
 #include "core/mls_surface.hpp"
 #include "core/uniform_grid_index.hpp"
-
-#include <cmath>
-#include <memory>
 
 namespace mlslice::test {
 

@@ -1,9 +1,9 @@
 #pragma once
 // Runs the mlslice binary as a user would, capturing stdout, stderr and the exit status.
-#include "support/temp_dir.hpp"
-
 #include <string>
 #include <vector>
+
+#include "support/temp_dir.hpp"
 
 namespace mlslice::test {
 
@@ -15,7 +15,5 @@ struct CommandResult {
 
 // Arguments are passed without a shell (fork/exec), so they need no quoting.
 CommandResult run_mlslice(const std::vector<std::string>& args);
-
-
 
 }  // namespace mlslice::test

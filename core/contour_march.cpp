@@ -1,0 +1,134 @@
+#include "core/contour_march.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace mlslice {
+
+PlanePoint refine_on_plane(const MlsSurface& surface, const SlicePlane& plane, const Eigen::Vector3d& start) {
+  PlanePoint out;
+  const Eigen::Vector3d& d = plane.f.d;
+  const double h = surface.h();
+  Eigen::Vector3d x = start - (d.dot(start) - plane.height) * d;
+  for (int it = 0; it < 40; ++it) {
+    const MlsSample e = surface.evaluate(x, MlsOrder::Gradient);
+    if (e.status != MlsStatus::Ok) return out;
+    const Eigen::Vector3d gp = e.grad - e.grad.dot(d) * d;
+    const double gp2 = gp.squaredNorm();
+    if (!(gp2 > 1e-8 * e.grad.squaredNorm())) {
+      out.status = PlanePointStatus::Tangent;
+      out.x = x;
+      return out;
+    }
+    Eigen::Vector3d step = -(e.g / gp2) * gp;
+    const double len = step.norm();
+    if (len > 0.5 * h) step *= 0.5 * h / len;
+    x += step;
+    if (len < 1e-10 * h) {
+      // Accept only the energy-minimum sheet (see mls_projection.hpp).
+      if (!(e.grad.dot(e.n) > 0)) return out;
+      out.status = PlanePointStatus::Ok;
+      out.x = x;
+      out.grad = e.grad;
+      return out;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+Eigen::Vector3d tangent(const Eigen::Vector3d& d, const Eigen::Vector3d& grad) { return d.cross(grad).normalized(); }
+
+// One direction of marching. Returns true if the loop closed on `start`.
+bool march_one_way(const MlsSurface& surface, const SlicePlane& plane, const PlanePoint& start, double sign,
+                   const MarchOptions& o, std::vector<Eigen::Vector3d>& out) {
+  const double h = surface.h();
+  const double s_max = o.max_step_factor * h;
+  const double s_min = std::min(o.chord_tol, 0.05 * h);
+  const Eigen::Vector3d& d = plane.f.d;
+  Eigen::Vector3d x = start.x;
+  Eigen::Vector3d t = sign * tangent(d, start.grad);
+  double s = 0.25 * s_max;
+  double travelled = 0;
+  while (out.size() < o.max_points) {
+    // Predictor along the tangent, corrector back onto plane ∩ surface.
+    PlanePoint next;
+    Eigen::Vector3d t_next;
+    bool accepted = false;
+    for (int tries = 0; tries < 12; ++tries) {
+      next = refine_on_plane(surface, plane, x + s * t);
+      if (next.status == PlanePointStatus::Ok) {
+        t_next = sign * tangent(d, next.grad);
+        const double chord = (next.x - x).norm();
+        const double turn = std::acos(std::clamp(t.dot(t_next), -1.0, 1.0));
+        // Chord error of an arc of curvature κ ≈ turn / chord: κ chord² / 8.
+        const double err = chord > 0 ? turn * chord / 8.0 : 0.0;
+        if (chord > 0.25 * s && turn < 0.5 && (err <= o.chord_tol || s <= s_min)) {
+          accepted = true;
+          // Next step from the local curvature, to keep the chord error at the tolerance.
+          const double kappa = turn / chord;
+          const double ideal = kappa > 0 ? std::sqrt(8.0 * o.chord_tol / kappa) : s_max;
+          s = std::clamp(std::min(ideal, 2.0 * s), s_min, s_max);
+          break;
+        }
+      }
+      if (s <= s_min) break;
+      s = std::max(0.5 * s, s_min);
+    }
+    if (!accepted) return false;
+    const double chord = (next.x - x).norm();
+    travelled += chord;
+    // Closing: back within one step of the start, heading towards it, after a detour.
+    const Eigen::Vector3d to_start = start.x - next.x;
+    if (travelled > 3 * s_min && to_start.norm() <= std::max(s, chord) && to_start.dot(t_next) > 0 &&
+        travelled > 2.0 * to_start.norm() + 2 * s_min) {
+      return true;
+    }
+    out.push_back(next.x);
+    x = next.x;
+    t = t_next;
+  }
+  return false;
+}
+
+}  // namespace
+
+Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const Eigen::Vector3d& seed,
+                      const MarchOptions& options) {
+  Contour c;
+  const PlanePoint start = refine_on_plane(surface, plane, seed);
+  if (start.status != PlanePointStatus::Ok) return c;
+  std::vector<Eigen::Vector3d> forward{start.x};
+  if (march_one_way(surface, plane, start, 1.0, options, forward)) {
+    c.status = ContourStatus::Closed;
+    c.points = std::move(forward);
+  } else {
+    std::vector<Eigen::Vector3d> backward;
+    march_one_way(surface, plane, start, -1.0, options, backward);
+    c.status = ContourStatus::Open;
+    c.points.assign(backward.rbegin(), backward.rend());
+    c.points.insert(c.points.end(), forward.begin(), forward.end());
+  }
+  for (std::size_t i = 1; i < c.points.size(); ++i) c.length += (c.points[i] - c.points[i - 1]).norm();
+  if (c.status == ContourStatus::Closed && c.points.size() > 1) c.length += (c.points.front() - c.points.back()).norm();
+  return c;
+}
+
+double distance_to_contour(const Contour& c, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t n = c.points.size();
+  if (n == 1) return (c.points[0] - p).norm();
+  const std::size_t segments = c.status == ContourStatus::Closed ? n : n - 1;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const Eigen::Vector3d& a = c.points[i];
+    const Eigen::Vector3d& b = c.points[(i + 1) % n];
+    const Eigen::Vector3d ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return best;
+}
+
+}  // namespace mlslice

@@ -1,0 +1,58 @@
+#pragma once
+// Marching along the intersection of the MLS surface with a plane {x : d·x = height}
+// (paper, "Topologically enhanced slicing algorithm"). The marching direction is
+// t_p = n_H × n_S (n_H = d the plane normal, n_S = ∇g/|∇g|), i.e. the paper's
+// n_p = n_H × (n_S × n_H) turned by a right angle in the plane: with outward normals this
+// runs counter-clockwise seen from +d around outer boundaries and clockwise around holes.
+// Every step is corrected back onto the plane and g = 0 by Newton within the plane.
+#include <vector>
+
+#include "core/height_function.hpp"
+#include "core/mls_surface.hpp"
+
+namespace mlslice {
+
+struct SlicePlane {
+  HeightFunction f;
+  double height = 0.0;
+};
+
+struct MarchOptions {
+  double chord_tol = 0.005;      // mm: chord error bound, also the floor on vertex spacing
+  double max_step_factor = 0.5;  // longest step, relative to h
+  std::size_t max_points = 2000000;
+};
+
+enum class PlanePointStatus { Ok, NoSurface, Tangent };
+
+struct PlanePoint {
+  PlanePointStatus status = PlanePointStatus::NoSurface;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  Eigen::Vector3d grad = Eigen::Vector3d::Zero();  // ∇g at x
+};
+
+// Newton within the plane from a start near the surface: x ← x − g ∇_p g / |∇_p g|²
+// (∇_p g the in-plane part of ∇g), steps capped at 0.5 h. Tangent: the surface is
+// (nearly) parallel to the plane there, as at a critical point.
+PlanePoint refine_on_plane(const MlsSurface& surface, const SlicePlane& plane, const Eigen::Vector3d& start);
+
+enum class ContourStatus { Closed, Open, Failed };
+
+struct Contour {
+  ContourStatus status = ContourStatus::Failed;
+  std::vector<Eigen::Vector3d> points;  // closed: first point not repeated
+  double length = 0.0;
+};
+
+// Marches from `seed` (a point near plane ∩ surface) forward until the loop closes; if it
+// cannot (it runs into a point where the plane is tangent to the surface, as at a saddle
+// on the plane, or leaves the samples), it marches backward from the seed too and returns
+// the two halves joined as an Open contour (paper Figure 5: seeds far from the saddle,
+// sub-contours merged by the caller).
+Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const Eigen::Vector3d& seed,
+                      const MarchOptions& options = {});
+
+// Distance from p to the polyline (closed contours include the closing segment).
+double distance_to_contour(const Contour& c, const Eigen::Vector3d& p);
+
+}  // namespace mlslice

@@ -1,0 +1,299 @@
+#include "core/critical_entities.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+#include "core/parallel_for.hpp"
+#include "core/uniform_grid_index.hpp"
+
+namespace mlslice {
+
+namespace {
+
+struct UnionFind {
+  std::vector<std::size_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
+  std::size_t find(std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  void join(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// Points with at most one representative within `radius` (first come first kept).
+std::vector<std::size_t> dedupe(const std::vector<Eigen::Vector3d>& pts, double radius) {
+  std::vector<std::size_t> kept;
+  if (pts.empty()) return kept;
+  const UniformGridIndex grid(pts, radius);
+  std::vector<char> removed(pts.size(), 0);
+  std::vector<std::uint32_t> near;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (removed[i]) continue;
+    kept.push_back(i);
+    grid.radius_search(pts[i], radius, near);
+    for (std::uint32_t j : near)
+      if (j > i) removed[j] = 1;
+  }
+  return kept;
+}
+
+struct Analysed {
+  bool keep = false;
+  bool region = false;
+  CriticalPoint entity;
+  CancelledCluster cancelled;
+  std::vector<Contour> below, above;
+  std::string warning;
+};
+
+// Two analysed clusters border the same contour (below or above).
+bool share_contour(const Analysed& a, const Analysed& b, double h) {
+  auto same = [h](const std::vector<Contour>& x, const std::vector<Contour>& y) {
+    for (const Contour& cx : x)
+      for (const Contour& cy : y)
+        if (!cx.points.empty() && distance_to_contour(cy, cx.points.front()) < 0.5 * h) return true;
+    return false;
+  };
+  return same(a.below, b.below) || same(a.above, b.above);
+}
+
+// One cluster as an entity. A single non-degenerate point is taken as it is unless
+// `as_region` asks for its contours too.
+Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, const std::vector<CriticalPoint>& points,
+                         const std::vector<std::size_t>& members, const EntityOptions& o, bool as_region) {
+  Analysed out;
+  const double h = surface.h();
+  if (members.size() == 1 && !points[members[0]].degenerate && !as_region) {
+    out.entity = points[members[0]];
+    out.keep = true;
+    return out;
+  }
+  out.region = true;
+  // A region: contours just below and just above.
+  double zmin = points[members[0]].height, zmax = zmin, zsum = 0;
+  std::vector<Eigen::Vector3d> where;
+  for (std::size_t m : members) {
+    zmin = std::min(zmin, points[m].height);
+    zmax = std::max(zmax, points[m].height);
+    zsum += points[m].height;
+    where.push_back(points[m].position);
+  }
+  const double z0 = zsum / static_cast<double>(members.size());
+  const double delta = std::max(o.delta_factor * h, 1.5 * (zmax - zmin) + 0.05 * h);
+  // Seed near a subset of members (every k-th), enough to reach every boundary curve.
+  std::vector<Eigen::Vector3d> probe;
+  const std::size_t stride = std::max<std::size_t>(1, where.size() / 400);
+  for (std::size_t k = 0; k < where.size(); k += stride) probe.push_back(where[k]);
+  int open_below = 0, open_above = 0;
+  const std::vector<Contour> below =
+      contours_near(surface, SlicePlane{f, z0 - delta}, probe, 2.5 * h + delta, o.march, open_below);
+  const std::vector<Contour> above =
+      contours_near(surface, SlicePlane{f, z0 + delta}, probe, 2.5 * h + delta, o.march, open_above);
+  const int nb = static_cast<int>(below.size()), na = static_cast<int>(above.size());
+  out.below = below;
+  out.above = above;
+  // An ordinary point analysed as a region (to compare its contours) keeps its own
+  // classification.
+  if (members.size() == 1 && !points[members[0]].degenerate) {
+    out.entity = points[members[0]];
+    out.keep = true;
+    return out;
+  }
+  CriticalPoint e;
+  e.degenerate = true;
+  e.height = z0;
+  e.contours_below = nb;
+  e.contours_above = na;
+  e.delta_contours = na - nb;
+  e.euler = 2 - na - nb;
+  for (std::size_t m : members) e.members.push_back(points[m].position);
+  std::size_t rep = members[0];
+  for (std::size_t m : members) {
+    if (na == 0 && points[m].height > points[rep].height) rep = m;
+    if (nb == 0 && points[m].height < points[rep].height) rep = m;
+  }
+  const CriticalPoint& r = points[rep];
+  e.position = r.position;
+  e.normal = r.normal;
+  e.lambda = r.lambda;
+  e.eigenvalues = r.eigenvalues;
+  e.eigenvectors[0] = r.eigenvectors[0];
+  e.eigenvectors[1] = r.eigenvectors[1];
+  for (const Contour& c : below) e.boundary.push_back(c.points);
+  for (const Contour& c : above) e.boundary.push_back(c.points);
+  if (open_below + open_above > 0) {
+    std::ostringstream s;
+    s << "region at z = " << z0 << ": " << open_below + open_above
+      << " contour(s) next to it did not close (another critical point at that height?)";
+    out.warning = s.str();
+  }
+  if (na == 0 && nb > 0)
+    e.type = CriticalType::Max;
+  else if (nb == 0 && na > 0)
+    e.type = CriticalType::Min;
+  else if (na > 0 && nb > 0 && e.delta_contours < 0)
+    e.type = CriticalType::TopSaddle;
+  else if (na > 0 && nb > 0 && e.delta_contours > 0)
+    e.type = CriticalType::BottomSaddle;
+  else {
+    // Δ = 0: no topological event at this height (χ = 2 - 2 b).
+    CancelledCluster cc;
+    cc.position = e.position;
+    cc.height = z0;
+    for (std::size_t m : members) cc.members.push_back(points[m].type);
+    std::ostringstream s;
+    s << nb << " contour(s) below and " << na << " above: no change of topology";
+    cc.reason = s.str();
+    if (e.euler != 0) {
+      std::ostringstream w;
+      w << "region at z = " << z0 << " with " << nb << " contour(s) below and " << na
+        << " above has Δ = 0 but χ = " << e.euler << ": dropped";
+      out.warning = w.str();
+    }
+    out.cancelled = cc;
+    return out;
+  }
+  out.entity = std::move(e);
+  out.keep = true;
+  return out;
+}
+
+}  // namespace
+
+std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& plane,
+                                   const std::vector<Eigen::Vector3d>& near, double radius, const MarchOptions& march,
+                                   int& open) {
+  const double h = surface.h();
+  const PointCloud& cloud = surface.cloud();
+  // Seeds: samples within `radius` of the given points and within 1.5 h of the plane.
+  std::vector<std::uint32_t> seeds, buf;
+  std::vector<char> seen(cloud.size(), 0);
+  for (const Eigen::Vector3d& p : near) {
+    surface.neighbours(p, buf);
+    for (std::uint32_t i : buf) {
+      if (seen[i]) continue;
+      seen[i] = 1;
+      if ((cloud.points[i] - p).norm() <= radius && std::abs(plane.f(cloud.points[i]) - plane.height) < 1.5 * h)
+        seeds.push_back(i);
+    }
+  }
+  std::sort(seeds.begin(), seeds.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return std::abs(plane.f(cloud.points[a]) - plane.height) < std::abs(plane.f(cloud.points[b]) - plane.height);
+  });
+  std::vector<Contour> found;
+  open = 0;
+  for (std::uint32_t i : seeds) {
+    const PlanePoint start = refine_on_plane(surface, plane, cloud.points[i]);
+    if (start.status != PlanePointStatus::Ok) continue;
+    bool known = false;
+    for (const Contour& c : found)
+      if (distance_to_contour(c, start.x) < 0.5 * h) {
+        known = true;
+        break;
+      }
+    if (known) continue;
+    Contour c = march_contour(surface, plane, start.x, march);
+    if (c.status == ContourStatus::Failed) continue;
+    // A contour that does not close runs into another critical point on this plane, or
+    // into an artefact sheet of the MLS surface at a sharp edge; it is not counted as a
+    // boundary of the entity (but remembered, so that its seeds are not tried again).
+    if (c.status == ContourStatus::Open) ++open;
+    found.push_back(std::move(c));
+  }
+  found.erase(
+      std::remove_if(found.begin(), found.end(), [](const Contour& c) { return c.status != ContourStatus::Closed; }),
+      found.end());
+  return found;
+}
+
+EntityResult build_critical_entities(const MlsSurface& surface, const HeightFunction& f,
+                                     const std::vector<RefinedPoint>& refined, const EntityOptions& o) {
+  EntityResult result;
+  const double h = surface.h();
+  std::vector<Eigen::Vector3d> xs;
+  for (const RefinedPoint& p : refined) xs.push_back(p.x);
+  const std::vector<std::size_t> unique = dedupe(xs, o.merge_factor * h);
+  result.unique_points = unique.size();
+  std::vector<CriticalPoint> points;
+  std::vector<Eigen::Vector3d> upos;
+  for (std::size_t k : unique) {
+    points.push_back(classify_critical_point(surface, f, refined[k]));
+    upos.push_back(refined[k].x);
+  }
+  // Clusters of adjacent critical points.
+  UnionFind uf(points.size());
+  if (!points.empty()) {
+    const double persistence = o.persistence > 0 ? o.persistence : 0.5 * h;
+    const UniformGridIndex grid(upos, o.link_factor * h);
+    std::vector<std::uint32_t> near;
+    for (std::size_t i = 0; i < upos.size(); ++i) {
+      grid.radius_search(upos[i], o.link_factor * h, near);
+      for (std::uint32_t j : near)
+        if (std::abs(points[i].height - points[j].height) <= persistence) uf.join(i, j);
+    }
+  }
+  std::vector<std::vector<std::size_t>> clusters;
+  {
+    std::vector<long> slot(points.size(), -1);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::size_t r = uf.find(i);
+      if (slot[r] < 0) {
+        slot[r] = static_cast<long>(clusters.size());
+        clusters.emplace_back();
+      }
+      clusters[static_cast<std::size_t>(slot[r])].push_back(i);
+    }
+  }
+
+  // Pass 1: every cluster becomes an entity (regions classified by their contours).
+  std::vector<Analysed> analysed(clusters.size());
+  parallel_for(clusters.size(), o.threads,
+               [&](std::size_t ci) { analysed[ci] = analyse_cluster(surface, f, points, clusters[ci], o, false); });
+  // Pass 2: a degenerate region found in pieces (a circle of maxima whose candidates did
+  // not all converge next to each other) shows as several regions at the same height
+  // that border the same contours. Entities within the persistence threshold in height of
+  // a region, whose contours coincide with the region's, are merged and analysed again.
+  const double persistence = o.persistence > 0 ? o.persistence : 0.5 * h;
+  for (bool merged = true; merged;) {
+    merged = false;
+    std::vector<std::size_t> live;
+    for (std::size_t ci = 0; ci < clusters.size(); ++ci)
+      if (!clusters[ci].empty()) live.push_back(ci);
+    for (std::size_t a : live) {
+      if (!analysed[a].region) continue;
+      for (std::size_t b : live) {
+        if (b == a || clusters[b].empty() || clusters[a].empty()) continue;
+        if (std::abs(analysed[a].entity.height - analysed[b].entity.height) > persistence) continue;
+        if (!analysed[b].region) analysed[b] = analyse_cluster(surface, f, points, clusters[b], o, true);
+        if (!share_contour(analysed[a], analysed[b], h)) continue;
+        clusters[a].insert(clusters[a].end(), clusters[b].begin(), clusters[b].end());
+        clusters[b].clear();
+        analysed[a] = analyse_cluster(surface, f, points, clusters[a], o, true);
+        merged = true;
+      }
+    }
+  }
+  for (std::size_t ci = 0; ci < clusters.size(); ++ci) {
+    if (clusters[ci].empty()) continue;
+    Analysed& an = analysed[ci];
+    if (an.keep)
+      result.entities.push_back(std::move(an.entity));
+    else
+      result.cancelled.push_back(an.cancelled);
+    if (!an.warning.empty()) result.warnings.push_back(an.warning);
+  }
+  std::sort(result.entities.begin(), result.entities.end(), [](const CriticalPoint& a, const CriticalPoint& b) {
+    if (a.height != b.height) return a.height < b.height;
+    return std::lexicographical_compare(a.position.data(), a.position.data() + 3, b.position.data(),
+                                        b.position.data() + 3);
+  });
+  for (std::size_t i = 0; i < result.entities.size(); ++i) result.entities[i].id = static_cast<int>(i);
+  return result;
+}
+
+}  // namespace mlslice

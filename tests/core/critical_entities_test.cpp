@@ -1,0 +1,103 @@
+// Critical points and degenerate regions of the height function on the analytic shapes
+// (clean samples): counts of each type, χ = 2 - 2 genus, and the contour changes.
+#include "core/critical_entities.hpp"
+
+#include <catch2/catch.hpp>
+#include <map>
+
+#include "support/fixtures.hpp"
+
+using namespace mlslice;
+
+namespace {
+
+struct Found {
+  EntityResult entities;
+  CandidateReport report;
+};
+
+Found analyse(ShapeKind kind, std::size_t n = 20000, double noise = 0.0) {
+  auto s = test::sampled_surface(kind, n, noise);
+  Found out;
+  const auto refined = find_critical_candidates(*s.surface, HeightFunction{}, CandidateOptions{}, out.report);
+  out.entities = build_critical_entities(*s.surface, HeightFunction{}, refined);
+  return out;
+}
+
+std::map<std::string, int> counts(const EntityResult& r) {
+  std::map<std::string, int> c;
+  for (const auto& e : r.entities) c[to_string(e.type) + (e.degenerate ? " region" : "")]++;
+  return c;
+}
+
+int chi(const EntityResult& r) {
+  int x = 0;
+  for (const auto& e : r.entities) x += e.euler;
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("non-degenerate shapes: the critical points of Table 2 and χ = 2 - 2g", "[critical]") {
+  struct Want {
+    ShapeKind kind;
+    int max, top, bottom, min;
+  };
+  const Want want = GENERATE(Want{ShapeKind::Sphere, 1, 0, 0, 1}, Want{ShapeKind::TorusStanding, 1, 1, 1, 1},
+                             Want{ShapeKind::TorusTilted, 1, 1, 1, 1}, Want{ShapeKind::DoubleTorus, 1, 2, 2, 1},
+                             Want{ShapeKind::TrefoilTube, 3, 3, 3, 3});
+  CAPTURE(shape_name(want.kind));
+  const Found f = analyse(want.kind);
+  auto c = counts(f.entities);
+  CHECK(c["max"] == want.max);
+  CHECK(c["top_saddle"] == want.top);
+  CHECK(c["bottom_saddle"] == want.bottom);
+  CHECK(c["min"] == want.min);
+  CHECK(f.entities.entities.size() == static_cast<std::size_t>(want.max + want.top + want.bottom + want.min));
+  CHECK(chi(f.entities) == 2 - 2 * make_shape(want.kind)->genus());
+  for (const auto& e : f.entities.entities) {
+    // Eq. (9): the bordered Hessian's signature is that of the restricted Hessian.
+    const int expected = e.type == CriticalType::Max ? -2 : e.type == CriticalType::Min ? 2 : 0;
+    CHECK(e.signature == expected);
+    CHECK_FALSE(e.degenerate);
+  }
+}
+
+TEST_CASE("the sign of λ on a standing torus: the hole's top is a top saddle", "[critical]") {
+  const Found f = analyse(ShapeKind::TorusStanding);
+  REQUIRE(f.entities.entities.size() == 4);
+  const auto& e = f.entities.entities;  // sorted by height
+  CHECK(e[0].type == CriticalType::Min);
+  CHECK(e[1].type == CriticalType::BottomSaddle);
+  CHECK(e[1].lambda < 0);  // outward normal up: the bottom of the hole
+  CHECK(e[1].height == Approx(-6.0).margin(0.05));
+  CHECK(e[2].type == CriticalType::TopSaddle);
+  CHECK(e[2].lambda > 0);  // outward normal down: the top of the hole
+  CHECK(e[2].height == Approx(6.0).margin(0.05));
+  CHECK(e[3].type == CriticalType::Max);
+  CHECK(e[3].height == Approx(14.0).margin(0.05));
+}
+
+TEST_CASE("degenerate regions: flat torus circles, box faces, annular faces", "[critical][degenerate]") {
+  struct Want {
+    ShapeKind kind;
+    int delta_bottom, delta_top, euler_each;
+  };
+  const Want want = GENERATE(Want{ShapeKind::TorusFlat, 2, -2, 0}, Want{ShapeKind::Box, 1, -1, 1},
+                             Want{ShapeKind::BoxWithHole, 2, -2, 0});
+  CAPTURE(shape_name(want.kind));
+  const Found f = analyse(want.kind);
+  const auto& e = f.entities.entities;
+  REQUIRE(e.size() == 2);
+  CHECK(e[0].degenerate);
+  CHECK(e[0].type == CriticalType::Min);
+  CHECK(e[0].delta_contours == want.delta_bottom);
+  CHECK(e[0].euler == want.euler_each);
+  CHECK(e[1].degenerate);
+  CHECK(e[1].type == CriticalType::Max);
+  CHECK(e[1].delta_contours == want.delta_top);
+  CHECK(e[1].euler == want.euler_each);
+  CHECK(chi(f.entities) == 2 - 2 * make_shape(want.kind)->genus());
+  // The boundary contours of a region are the ones that end at it.
+  CHECK(e[1].boundary.size() == static_cast<std::size_t>(-want.delta_top));
+}
