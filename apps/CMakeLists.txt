@@ -2,6 +2,7 @@
 # exit codes; it wires io/ (files, CGAL) to core/ (the maths).
 add_executable(mlslice
   main.cpp
+  command_analyze.cpp
   command_bench.cpp
   command_info.cpp
   command_sample.cpp

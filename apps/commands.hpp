@@ -11,5 +11,6 @@ using Args = std::vector<std::string>;
 int run_info(const Args& args);
 int run_sample(const Args& args);
 int run_bench(const Args& args);
+int run_analyze(const Args& args);
 
 }  // namespace mlslice

@@ -33,13 +33,14 @@ const char* kOverview =
     "\n"
     "commands:\n"
     "  info FILE      validate a point cloud and report its MLS parameters\n"
+    "  analyze FILE   critical points, Morse-Smale complex and Reeb graph (JSON, PLY)\n"
     "  sample SHAPE   write a point cloud sampled on an analytic surface\n"
     "  bench          measure MLS evaluation and neighbour-search speed\n"
     "\n"
     "  mlslice <command> --help   options of one command\n"
     "  mlslice --version          print the version\n"
     "\n"
-    "exit status: 0 done, 1 bad input or usage, 2 internal error\n";
+    "exit status: 0 done, 1 bad input or usage, 2 internal error, 3 topology check failed\n";
 
 int dispatch(int argc, char** argv) {
   if (argc < 2) {
@@ -57,9 +58,10 @@ int dispatch(int argc, char** argv) {
     return 0;
   }
   if (command == "info") return run_info(args);
+  if (command == "analyze") return run_analyze(args);
   if (command == "sample") return run_sample(args);
   if (command == "bench") return run_bench(args);
-  throw po::error("unknown command '" + command + "', expected info, sample or bench (see mlslice --help)");
+  throw po::error("unknown command '" + command + "', expected info, analyze, sample or bench (see mlslice --help)");
 }
 
 }  // namespace

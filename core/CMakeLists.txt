@@ -6,10 +6,13 @@ add_library(mlslice_core
   critical_entities.cpp
   critical_points.cpp
   height_function.cpp
+  integral_line.cpp
   mls_evaluate.cpp
   mls_surface.cpp
+  morse_analysis.cpp
   mls_projection.cpp
   random.cpp
+  reeb_graph.cpp
   spatial_sort.cpp
   uniform_grid_index.cpp
   validate_cloud.cpp

@@ -11,6 +11,7 @@ add_library(mlslice_io
   point_cloud_normals.cpp
   point_format.cpp
   read_point_cloud.cpp
+  write_graph_ply.cpp
   text_records.cpp
   write_point_cloud.cpp
 )

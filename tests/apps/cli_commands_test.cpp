@@ -23,7 +23,7 @@ TEST_CASE("help and version for the program and every command", "[cli]") {
   r = run_mlslice({"--version"});
   CHECK(r.status == 0);
   CHECK(r.out.find("mlslice ") == 0);
-  for (const char* cmd : {"info", "sample", "bench"}) {
+  for (const char* cmd : {"info", "analyze", "sample", "bench"}) {
     r = run_mlslice({cmd, "--help"});
     CAPTURE(cmd);
     CHECK(r.status == 0);
@@ -84,5 +84,47 @@ TEST_CASE("sample into a missing folder fails and writes nothing", "[cli]") {
   const auto r = run_mlslice({"sample", "sphere", "-n", "100", "-o", out});
   CHECK(r.status == 1);
   CHECK(r.err == "error: " + out + ": folder '" + d.file("nope") + "' does not exist\n");
+  CHECK(d.entries().empty());
+}
+
+TEST_CASE("analyze writes the JSON and PLY of the bundled double torus", "[cli][analyze]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  const auto r = run_mlslice({"analyze", example, "--json", d.file("a.json"), "--ply", d.file("a.ply")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("6 critical entities (1 max, 2 top saddle, 2 bottom saddle, 1 min), χ = -2, genus 2, 7 Reeb arcs") !=
+        std::string::npos);
+  const std::string json = slurp(d.file("a.json"));
+  for (const char* key : {"\"points\": 8000",
+                          "\"critical_points\":",
+                          "\"type\": \"top_saddle\"",
+                          "\"lambda\":",
+                          "\"degenerate\": false",
+                          "\"delta_contours\": -1",
+                          "\"euler\": -1",
+                          "\"boundary\":",
+                          "\"cancelled_pairs\":",
+                          "\"reeb_graph\":",
+                          "\"arcs\":",
+                          "\"polyline\":",
+                          "\"euler_characteristic\": -2",
+                          "\"genus\": 2",
+                          "\"components\": 1",
+                          "\"timing_s\":",
+                          "\"candidates_and_refine\":",
+                          "\"integral_lines\":",
+                          "\"reeb\":",
+                          "\"checks_failed\": []"})
+    CHECK(json.find(key) != std::string::npos);
+  CHECK(slurp(d.file("a.ply")).find("element edge") != std::string::npos);
+}
+
+TEST_CASE("analyze refuses a bad direction", "[cli][analyze]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  const auto r = run_mlslice({"analyze", example, "--json", d.file("a.json"), "--direction", "0,0"});
+  CHECK(r.status == 1);
+  CHECK(r.err == "error: --direction: '0,0', expected three numbers x,y,z not all zero\n");
   CHECK(d.entries().empty());
 }

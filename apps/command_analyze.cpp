@@ -1,0 +1,199 @@
+// mlslice analyze INPUT --json OUT.json [--ply ARCS.ply] [--direction x,y,z]: the Morse
+// analysis of the height function on the MLS surface.
+#include <iostream>
+#include <sstream>
+
+#include "apps/command_line.hpp"
+#include "apps/input_options.hpp"
+#include "apps/timer.hpp"
+#include "core/input_error.hpp"
+#include "core/morse_analysis.hpp"
+#include "io/atomic_file.hpp"
+#include "io/json_writer.hpp"
+#include "io/write_graph_ply.hpp"
+
+namespace mlslice {
+
+namespace po = boost::program_options;
+
+namespace {
+
+Eigen::Vector3d parse_direction(const std::string& text) {
+  std::istringstream in(text);
+  Eigen::Vector3d d;
+  char c1 = 0, c2 = 0;
+  if (!(in >> d.x() >> c1 >> d.y() >> c2 >> d.z()) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof() ||
+      !d.allFinite() || !(d.norm() > 0))
+    throw InputError("--direction: '" + text + "', expected three numbers x,y,z not all zero");
+  return d.normalized();
+}
+
+void write_polyline(JsonWriter& j, const std::vector<Eigen::Vector3d>& poly) {
+  j.begin_array();
+  for (const auto& p : poly) j.value(p);
+  j.end_array();
+}
+
+void write_json(const std::string& path, const PreparedInput& in, const MorseAnalysis& a, double persistence,
+                const StageTimes& timing) {
+  AtomicFile file(path);
+  JsonWriter j(file.stream());
+  const auto& ents = a.entities.entities;
+  j.begin_object();
+  j.field("file", in.path);
+  j.field("points", in.cloud.size());
+  j.field("h", in.h);
+  j.field("average_spacing", in.average_spacing);
+  j.field("persistence", persistence);
+  j.field("components", a.components);
+  j.key("critical_points").begin_array();
+  for (const CriticalPoint& e : ents) {
+    j.begin_object();
+    j.field("id", e.id);
+    j.field("type", to_string(e.type));
+    j.field("position", e.position);
+    j.field("z", e.height);
+    j.field("lambda", e.lambda);
+    j.field("degenerate", e.degenerate);
+    j.field("delta_contours", e.delta_contours);
+    j.field("euler", e.euler);
+    j.field("contours_below", e.contours_below);
+    j.field("contours_above", e.contours_above);
+    j.key("eigenvalues").begin_array().value(e.eigenvalues[0]).value(e.eigenvalues[1]).end_array();
+    if (e.degenerate) j.field("members", e.members.size());
+    j.key("boundary").begin_array();
+    for (const auto& b : e.boundary) write_polyline(j, b);
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.key("cancelled_pairs").begin_array();
+  for (const CancelledCluster& c : a.entities.cancelled) {
+    j.begin_object();
+    j.field("position", c.position);
+    j.field("z", c.height);
+    j.key("members").begin_array();
+    for (CriticalType t : c.members) j.value(to_string(t));
+    j.end_array();
+    j.field("reason", c.reason);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("reeb_graph").begin_object();
+  j.key("nodes").begin_array();
+  for (const CriticalPoint& e : ents) j.value(e.id);
+  j.end_array();
+  j.key("arcs").begin_array();
+  for (const GraphArc& arc : a.reeb.arcs) {
+    j.begin_object();
+    j.field("from", arc.upper);
+    j.field("to", arc.lower);
+    j.key("polyline");
+    write_polyline(j, arc.polyline);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  j.field("euler_characteristic", a.euler_characteristic);
+  j.field("genus", a.genus);
+  j.key("candidates").begin_object();
+  j.field("samples", a.candidates.samples);
+  j.field("prefiltered", a.candidates.prefiltered);
+  j.field("candidates", a.candidates.candidates);
+  j.field("converged", a.candidates.converged);
+  j.field("not_converged", a.candidates.not_converged.size());
+  j.field("unique_points", a.entities.unique_points);
+  j.end_object();
+  j.field("integral_lines", a.morse_smale.lines_traced);
+  j.key("checks_failed").begin_array();
+  for (const auto& s : a.failures) j.value(s);
+  j.end_array();
+  j.key("warnings").begin_array();
+  for (const auto& s : a.warnings) j.value(s);
+  j.end_array();
+  j.key("timing_s").begin_object();
+  for (const auto& [stage, s] : timing) j.field(stage, s);
+  j.end_object();
+  j.end_object();
+  file.commit();
+}
+
+void write_ply(const std::string& path, const MorseAnalysis& a) {
+  std::vector<GraphPlyVertex> v;
+  std::vector<std::pair<int, int>> edges;
+  for (const CriticalPoint& e : a.entities.entities) {
+    GraphPlyVertex p{e.position, 255, 255, 255};
+    if (e.type == CriticalType::Max) p = {e.position, 255, 0, 255};
+    if (e.type == CriticalType::TopSaddle) p = {e.position, 0, 200, 0};
+    if (e.type == CriticalType::BottomSaddle) p = {e.position, 230, 230, 0};
+    v.push_back(p);
+  }
+  for (const GraphArc& arc : a.reeb.arcs) {
+    int prev = arc.upper;
+    for (std::size_t i = 1; i + 1 < arc.polyline.size(); ++i) {
+      v.push_back({arc.polyline[i], 128, 128, 128});
+      edges.emplace_back(prev, static_cast<int>(v.size()) - 1);
+      prev = static_cast<int>(v.size()) - 1;
+    }
+    edges.emplace_back(prev, arc.lower);
+  }
+  write_graph_ply(path, v, edges);
+}
+
+}  // namespace
+
+int run_analyze(const Args& args) {
+  InputOptions input;
+  std::string file, json, ply, direction = "0,0,1";
+  double persistence = 0;
+  unsigned threads = 0;
+  po::options_description options("Options");
+  options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")(
+      "json", po::value(&json)->required(), "write the analysis as JSON to this file")(
+      "ply", po::value(&ply), "write critical points and Reeb arcs as a PLY of edges")(
+      "direction", po::value(&direction)->default_value("0,0,1"), "height direction x,y,z")(
+      "persistence", po::value(&persistence),
+      "critical points closer in height than this (mm) and within 3 h of each other form one entity "
+      "(default 0.5 h)")("threads", po::value(&threads), "threads (default: all cores)");
+  options.add(input_options_description(input));
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  po::variables_map vm;
+  if (!parse_command(args, "mlslice analyze INPUT --json OUT.json [--ply ARCS.ply] [--direction x,y,z]",
+                     "Finds the critical points of the height function on the MLS surface (Lagrange system,\n"
+                     "bordered Hessian), its degenerate regions, the Morse-Smale complex and the enhanced\n"
+                     "Reeb graph, and checks them (Euler identity, node degrees, contour counts).\n"
+                     "Exit status 3 if a check fails.",
+                     options, positional, vm))
+    return 0;
+  if (vm.count("persistence") && !(persistence > 0))
+    throw InputError("--persistence: expected a positive height in mm");
+  Timer total;
+  PreparedInput in = prepare_input(file, input);
+  MorseOptions mo;
+  mo.f.d = parse_direction(direction);
+  mo.entities.persistence = persistence;
+  mo.threads = threads;
+  const MorseAnalysis a = analyse_morse(*in.surface, mo);
+  StageTimes timing = in.timing;
+  timing.insert(timing.end(), a.timing.begin(), a.timing.end());
+  timing.emplace_back("total", total.seconds());
+  write_json(json, in, a, persistence > 0 ? persistence : 0.5 * in.h, timing);
+  if (!ply.empty()) write_ply(ply, a);
+  int counts[4] = {0, 0, 0, 0};
+  for (const CriticalPoint& e : a.entities.entities) ++counts[static_cast<int>(e.type)];
+  std::cout << file << ": " << a.entities.entities.size() << " critical entities (" << counts[0] << " max, "
+            << counts[1] << " top saddle, " << counts[2] << " bottom saddle, " << counts[3]
+            << " min), χ = " << a.euler_characteristic << ", genus " << a.genus << ", " << a.reeb.arcs.size()
+            << " Reeb arcs, " << a.entities.cancelled.size() << " cancelled\n";
+  for (const auto& w : a.warnings) std::cerr << "warning: " << w << "\n";
+  if (!a.failures.empty()) {
+    for (const auto& f : a.failures) std::cerr << "check failed: " << f << "\n";
+    std::cerr << "error: " << file << ": the topology checks failed (" << a.failures.size() << "), see " << json
+              << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace mlslice

@@ -1,0 +1,85 @@
+#include "core/integral_line.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/mls_projection.hpp"
+
+namespace mlslice {
+
+Eigen::Vector3d restricted_gradient(const Eigen::Vector3d& d, const Eigen::Vector3d& grad_g) {
+  return grad_g.cross(d.cross(grad_g)) / grad_g.squaredNorm();  // Eq. (11)
+}
+
+IntegralLine trace_integral_line(const MlsSurface& surface, const HeightFunction& f, const Eigen::Vector3d& start,
+                                 bool ascending, const IntegralLineOptions& o) {
+  IntegralLine line;
+  const double h = surface.h();
+  const double tol = o.tolerance_factor * h;
+  const double max_length = o.max_length > 0 ? o.max_length : 400.0 * h;
+  const double sign = ascending ? 1.0 : -1.0;
+  bool failed = false;
+  double slope = 0;
+  // The unit field along the line, Eq. (10) reparametrised by arc length.
+  auto field = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+    const MlsSample e = surface.evaluate(x, MlsOrder::Gradient);
+    if (e.status != MlsStatus::Ok || !(e.grad.squaredNorm() > 0)) {
+      failed = true;
+      return Eigen::Vector3d::Zero();
+    }
+    const Eigen::Vector3d g = sign * restricted_gradient(f.d, e.grad);
+    slope = g.norm();
+    return slope > 0 ? Eigen::Vector3d(g / slope) : Eigen::Vector3d::Zero();
+  };
+  const Projection p0 = project_to_surface(surface, start);
+  if (p0.status != ProjectionStatus::Converged) return line;
+  Eigen::Vector3d y = p0.point;
+  line.points.push_back(y);
+  double step = 0.25 * h, length = 0;
+  while (length < max_length) {
+    const Eigen::Vector3d k1 = field(y);
+    if (failed) return line;
+    // Near the start (next to the saddle or extremum it leaves) the slope is small too.
+    if (slope < o.stop_slope && length > 2.0 * h) {
+      line.end = LineEnd::Flat;
+      return line;
+    }
+    if (!(slope > 0)) {
+      line.end = LineEnd::Flat;
+      return line;
+    }
+    // Runge-Kutta-Fehlberg 4(5).
+    const Eigen::Vector3d k2 = field(y + step * (k1 / 4));
+    const Eigen::Vector3d k3 = field(y + step * (3.0 / 32 * k1 + 9.0 / 32 * k2));
+    const Eigen::Vector3d k4 = field(y + step * (1932.0 / 2197 * k1 - 7200.0 / 2197 * k2 + 7296.0 / 2197 * k3));
+    const Eigen::Vector3d k5 = field(y + step * (439.0 / 216 * k1 - 8 * k2 + 3680.0 / 513 * k3 - 845.0 / 4104 * k4));
+    const Eigen::Vector3d k6 =
+        field(y + step * (-8.0 / 27 * k1 + 2 * k2 - 3544.0 / 2565 * k3 + 1859.0 / 4104 * k4 - 11.0 / 40 * k5));
+    if (failed) return line;
+    const Eigen::Vector3d y4 = y + step * (25.0 / 216 * k1 + 1408.0 / 2565 * k3 + 2197.0 / 4104 * k4 - k5 / 5);
+    const Eigen::Vector3d y5 =
+        y + step * (16.0 / 135 * k1 + 6656.0 / 12825 * k3 + 28561.0 / 56430 * k4 - 9.0 / 50 * k5 + 2.0 / 55 * k6);
+    const double err = (y5 - y4).norm();
+    const double next = 0.9 * step * std::pow(tol / std::max(err, 1e-300), 0.2);
+    if (err > tol && step > 1e-3 * h) {
+      step = std::max(next, 1e-3 * h);
+      continue;
+    }
+    const Projection p = project_to_surface(surface, y5);  // keep the line on the surface
+    if (p.status != ProjectionStatus::Converged) return line;
+    // Past the extremum the unit field turns back: the height stops growing.
+    if (sign * (f(p.point) - f(y)) <= 1e-6 * step && length > 2.0 * h) {
+      line.end = LineEnd::Flat;
+      return line;
+    }
+    length += (p.point - y).norm();
+    y = p.point;
+    line.points.push_back(y);
+    step = std::clamp(next, 1e-3 * h, 0.5 * h);
+  }
+  line.end = LineEnd::TooLong;
+  return line;
+}
+
+}  // namespace mlslice

@@ -1,0 +1,34 @@
+#include "io/write_graph_ply.hpp"
+
+#include <charconv>
+
+#include "io/atomic_file.hpp"
+
+namespace mlslice {
+
+namespace {
+void put(std::ostream& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.write(buf, r.ptr - buf);
+}
+}  // namespace
+
+void write_graph_ply(const std::string& path, const std::vector<GraphPlyVertex>& vertices,
+                     const std::vector<std::pair<int, int>>& edges) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  out << "ply\nformat ascii 1.0\ncomment mlslice analyze: critical points and Reeb graph arcs\n"
+      << "element vertex " << vertices.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\n"
+         "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+      << "element edge " << edges.size() << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  for (const GraphPlyVertex& v : vertices) {
+    put(out, v.position.x()), out << ' ', put(out, v.position.y()), out << ' ', put(out, v.position.z());
+    out << ' ' << int(v.r) << ' ' << int(v.g) << ' ' << int(v.b) << '\n';
+  }
+  for (const auto& [a, b] : edges) out << a << ' ' << b << '\n';
+  file.commit();
+}
+
+}  // namespace mlslice
