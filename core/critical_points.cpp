@@ -81,7 +81,7 @@ RefinedPoint refine_critical_point(const MlsSurface& surface, const HeightFuncti
     }
     const double residual_dir = (f.d + lambda * e.grad / sg).norm();
     const double residual_g = std::abs(e.g) / e.grad.norm();
-    if (len < 1e-9 * h && residual_dir < 1e-6 && residual_g < 1e-8 * h) {
+    if ((len < 1e-9 * h || residual_dir < 1e-9) && residual_dir < 1e-6 && residual_g < 1e-8 * h) {
       out.status = e.grad.dot(e.n) > 0 ? RefineStatus::Converged : RefineStatus::LeftSurface;
       out.x = x;
       out.lambda = lambda * sg / e.grad.norm();  // λ for the unit-length ∇g at x
@@ -132,9 +132,10 @@ CriticalPoint classify_critical_point(const MlsSurface& surface, const HeightFun
   }
   c.signature = pos - neg;
   const double small = c.eigenvalues.cwiseAbs().minCoeff();
-  // Degenerate: one curvature of the height function is below 5 % of the other, or both
-  // below 1/(1000 h) (a flat face).
-  c.degenerate = small < 0.05 * scale || scale < 1e-3 / surface.h();
+  // Degenerate: one curvature of the height function is below 1 % of the other, or both
+  // below 1/(1000 h) (a flat face). (5 % flagged real saddles at the bottom of a knot tube,
+  // where the tube runs nearly level: eigenvalues -1.14 and 0.049.)
+  c.degenerate = small < 0.01 * scale || scale < 1e-3 / surface.h();
   if (c.eigenvalues[0] > 0)
     c.type = CriticalType::Min;
   else if (c.eigenvalues[1] < 0)
