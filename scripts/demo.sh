@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds build/bin/mlslice and runs the main job on a bundled
-# example: validate the cloud and report its MLS surface (slicing comes with the next
-# issues and will be added here).
+# Installs what is missing, builds build/bin/mlslice and runs the main job on the bundled
+# examples: validate the clouds and report their MLS surface, then the Morse analysis of
+# the double torus into out/ (slicing to layer files comes with the next issues).
 source "$(dirname "$0")/common.sh"
 install_packages
 build
@@ -11,3 +11,8 @@ build/bin/mlslice info examples/torus-standing.ply
 echo
 echo "== mlslice info examples/trefoil-noisy.ply (no normals: estimated and oriented)"
 build/bin/mlslice info examples/trefoil-noisy.ply
+echo
+echo "== mlslice analyze examples/double-torus.ply (critical points and Reeb graph)"
+mkdir -p out
+build/bin/mlslice analyze examples/double-torus.ply --json out/double-torus.analysis.json --ply out/double-torus.arcs.ply
+echo "written: out/double-torus.analysis.json, out/double-torus.arcs.ply"
