@@ -89,6 +89,7 @@ void print_json(const PreparedInput& in, const ProbeReport& probe, double total)
   j.field("average_spacing", in.average_spacing);
   j.field("h", in.h);
   j.field("h_automatic", in.h_automatic);
+  if (in.h_automatic) j.field("noise_sigma", in.noise_sigma);
   j.field("cutoff", in.surface->kernel().cutoff());
   j.key("projection").begin_object();
   j.field("samples", probe.samples);
@@ -122,8 +123,13 @@ void print_text(const PreparedInput& in, const ProbeReport& probe, double total)
   else
     o << "normals     from the file\n";
   o << "spacing     " << in.average_spacing << " mm (mean distance to the 6 nearest neighbours)\n";
-  o << "h           " << in.h << " mm (" << (in.h_automatic ? "2 x spacing" : "--mls-h") << "), cutoff "
-    << in.surface->kernel().cutoff() << " mm\n";
+  o << "h           " << in.h << " mm ("
+    << (!in.h_automatic                                     ? "--mls-h"
+        : in.h > kAutoHFactor * in.average_spacing * 1.0001 ? "3 x spacing: noisy"
+                                                            : "2 x spacing")
+    << "), cutoff " << in.surface->kernel().cutoff() << " mm\n";
+  if (in.h_automatic)
+    o << "noise       " << in.noise_sigma << " mm estimated (spread of the samples about the surface at 2 x spacing)\n";
   o << "projection  " << probe.samples << " samples: " << probe.by_status[0] << " converged";
   for (std::size_t s = 1; s < probe.by_status.size(); ++s)
     if (probe.by_status[s] > 0) o << ", " << probe.by_status[s] << " " << to_string(kStatuses[s]);

@@ -4,6 +4,7 @@
 
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
+#include "core/noise_estimate.hpp"
 #include "core/spatial_sort.hpp"
 #include "core/uniform_grid_index.hpp"
 #include "core/validate_cloud.hpp"
@@ -100,14 +101,26 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
   in.h = in.h_automatic ? kAutoHFactor * in.average_spacing : o.mls_h;
   in.timing.emplace_back("spacing", timer.lap());
 
-  const double cutoff = MlsKernel{in.h}.cutoff();
-  spatial_sort(in.cloud, cutoff);  // neighbours close in memory: about 2x faster evaluation
-  if (o.index == "kdtree")
-    in.index = std::make_unique<CgalKdTreeIndex>(in.cloud.points);
-  else
-    in.index = std::make_unique<UniformGridIndex>(in.cloud.points, cutoff);
-  in.surface = std::make_unique<MlsSurface>(in.cloud, *in.index, in.h);
+  auto build_surface = [&in] {
+    const double cutoff = MlsKernel{in.h}.cutoff();
+    spatial_sort(in.cloud, cutoff);  // neighbours close in memory: about 2x faster evaluation
+    if (in.index_kind == "kdtree")
+      in.index = std::make_unique<CgalKdTreeIndex>(in.cloud.points);
+    else
+      in.index = std::make_unique<UniformGridIndex>(in.cloud.points, cutoff);
+    in.surface = std::make_unique<MlsSurface>(in.cloud, *in.index, in.h);
+  };
+  in.index_kind = o.index;
+  build_surface();
   in.timing.emplace_back("index", timer.lap());
+  if (in.h_automatic) {
+    in.noise_sigma = estimate_noise(*in.surface).sigma;
+    if (in.noise_sigma > kNoiseThreshold * in.average_spacing) {
+      in.h = kNoisyHFactor * in.average_spacing;
+      build_surface();
+    }
+    in.timing.emplace_back("noise", timer.lap());
+  }
   return in;
 }
 

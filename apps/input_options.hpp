@@ -15,9 +15,14 @@
 
 namespace mlslice {
 
-// h = kAutoHFactor x average spacing (mean distance to the 6 nearest neighbours) unless
-// --mls-h is given; see docs/mls-surface.md for why 2.
+// Automatic h (unless --mls-h): kAutoHFactor x average spacing (mean distance to the 6
+// nearest neighbours), raised to kNoisyHFactor x spacing when the noise estimated at that
+// h exceeds kNoiseThreshold x spacing. Measured in docs/mls-surface.md ("Choosing h"):
+// 2 x spacing keeps the topology of every clean fixture and 1.5 x does not; with noise of
+// 0.25-1 % of the model size, 3 x spacing keeps it on all of them and 2 x on few.
 constexpr double kAutoHFactor = 2.0;
+constexpr double kNoisyHFactor = 3.0;
+constexpr double kNoiseThreshold = 0.1;
 
 struct InputOptions {
   std::string format;  // empty: from the extension
@@ -45,6 +50,8 @@ struct PreparedInput {
   double average_spacing = 0.0;
   double h = 0.0;
   bool h_automatic = true;
+  double noise_sigma = 0.0;  // estimated at 2 x spacing (automatic h only)
+  std::string index_kind = "grid";
   std::unique_ptr<SpatialIndex> index;
   std::unique_ptr<MlsSurface> surface;
   StageTimes timing;

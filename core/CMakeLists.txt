@@ -11,6 +11,7 @@ add_library(mlslice_core
   mls_surface.cpp
   morse_analysis.cpp
   mls_projection.cpp
+  noise_estimate.cpp
   random.cpp
   reeb_graph.cpp
   spatial_sort.cpp

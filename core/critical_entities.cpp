@@ -212,9 +212,13 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
 }
 
 EntityResult build_critical_entities(const MlsSurface& surface, const HeightFunction& f,
-                                     const std::vector<RefinedPoint>& refined, const EntityOptions& o) {
+                                     const std::vector<RefinedPoint>& refined, const EntityOptions& options) {
   EntityResult result;
   const double h = surface.h();
+  // Counting the contours next to a region needs their topology, not their precision:
+  // march them coarsely (chord error 0.05 h), which also keeps noisy surfaces cheap.
+  EntityOptions o = options;
+  if (o.march.chord_tol <= 0) o.march.chord_tol = 0.05 * h;
   std::vector<Eigen::Vector3d> xs;
   for (const RefinedPoint& p : refined) xs.push_back(p.x);
   const std::vector<std::size_t> unique = dedupe(xs, o.merge_factor * h);

@@ -24,7 +24,7 @@ struct EntityOptions {
   double persistence = 0.0;    // ... and closer in height than this (mm; 0: 0.5 h) share a cluster
   double delta_factor = 1.0;   // the planes z0 ± δ, δ >= this x h
   unsigned threads = 0;
-  MarchOptions march;
+  MarchOptions march{0.0};  // chord_tol 0: 0.05 h (contours next to regions are only counted)
 };
 
 struct CancelledCluster {

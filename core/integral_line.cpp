@@ -37,7 +37,10 @@ IntegralLine trace_integral_line(const MlsSurface& surface, const HeightFunction
   Eigen::Vector3d y = p0.point;
   line.points.push_back(y);
   double step = 0.25 * h, length = 0;
-  while (length < max_length) {
+  const double min_step = 1e-2 * h;
+  // Bounded work on any input: a line that has not ended after this many RKF45 attempts
+  // (accepted or rejected) is reported as too long.
+  for (int attempts = 0; length < max_length && attempts < o.max_attempts; ++attempts) {
     const Eigen::Vector3d k1 = field(y);
     if (failed) return line;
     // Near the start (next to the saddle or extremum it leaves) the slope is small too.
@@ -62,8 +65,8 @@ IntegralLine trace_integral_line(const MlsSurface& surface, const HeightFunction
         y + step * (16.0 / 135 * k1 + 6656.0 / 12825 * k3 + 28561.0 / 56430 * k4 - 9.0 / 50 * k5 + 2.0 / 55 * k6);
     const double err = (y5 - y4).norm();
     const double next = 0.9 * step * std::pow(tol / std::max(err, 1e-300), 0.2);
-    if (err > tol && step > 1e-3 * h) {
-      step = std::max(next, 1e-3 * h);
+    if (err > tol && step > min_step) {
+      step = std::max(next, min_step);
       continue;
     }
     const Projection p = project_to_surface(surface, y5);  // keep the line on the surface
@@ -76,7 +79,7 @@ IntegralLine trace_integral_line(const MlsSurface& surface, const HeightFunction
     length += (p.point - y).norm();
     y = p.point;
     line.points.push_back(y);
-    step = std::clamp(next, 1e-3 * h, 0.5 * h);
+    step = std::clamp(next, min_step, 0.5 * h);
   }
   line.end = LineEnd::TooLong;
   return line;

@@ -17,7 +17,8 @@ namespace mlslice {
 struct IntegralLineOptions {
   double tolerance_factor = 1e-3;  // RKF45 local error per step, relative to h
   double stop_slope = 0.02;        // |∇f_M| below this: an extremum or a flat region is reached
-  double max_length = 0.0;         // mm; 0: 200 h... set by the caller to a few model sizes
+  double max_length = 0.0;         // mm; 0: 400 h (callers pass a few model sizes)
+  int max_attempts = 20000;        // RKF45 steps tried, accepted or not
 };
 
 enum class LineEnd { Flat, LeftSurface, TooLong };

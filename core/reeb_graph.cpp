@@ -95,9 +95,11 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
       }
     }
   }
+  IntegralLineOptions line_options;
+  line_options.max_length = 3.0 * bounding_box(surface.cloud().points).diagonal();
   std::vector<IntegralLine> lines(starts.size());
   parallel_for(starts.size(), threads, [&](std::size_t i) {
-    lines[i] = trace_integral_line(surface, f, starts[i].start, starts[i].ascending);
+    lines[i] = trace_integral_line(surface, f, starts[i].start, starts[i].ascending, line_options);
   });
   msc.lines_traced = lines.size();
   std::vector<int> arcs_at(entities.size(), 0);
@@ -131,7 +133,7 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
   for (const CriticalPoint& e : entities) {
     if (e.type != CriticalType::Min || e.degenerate || arcs_at[static_cast<std::size_t>(e.id)] > 0) continue;
     const Eigen::Vector3d start = e.position + 0.5 * h * e.eigenvectors[0];
-    const IntegralLine line = trace_integral_line(surface, f, start, true);
+    const IntegralLine line = trace_integral_line(surface, f, start, true, line_options);
     ++msc.lines_traced;
     const int to = line.points.empty() ? -1 : attach(entities, line.points.back(), true, e.id, h);
     if (to < 0) {

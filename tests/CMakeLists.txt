@@ -13,6 +13,7 @@ add_executable(mlslice_core_tests
   core/mls_evaluate_test.cpp
   core/mls_kernel_test.cpp
   core/mls_projection_test.cpp
+  core/noise_estimate_test.cpp
   core/reeb_graph_test.cpp
   core/spatial_sort_test.cpp
   core/uniform_grid_index_test.cpp

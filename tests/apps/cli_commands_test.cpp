@@ -128,3 +128,14 @@ TEST_CASE("analyze refuses a bad direction", "[cli][analyze]") {
   CHECK(r.err == "error: --direction: '0,0', expected three numbers x,y,z not all zero\n");
   CHECK(d.entries().empty());
 }
+
+TEST_CASE("info raises h to 3 x spacing on a noisy scan", "[cli]") {
+  test::TempDir d;
+  const auto clean = d.file("clean.ply"), noisy = d.file("noisy.ply");
+  REQUIRE(run_mlslice({"sample", "torus-standing", "-n", "10000", "-o", clean}).status == 0);
+  REQUIRE(run_mlslice({"sample", "torus-standing", "-n", "10000", "--noise", "0.2", "-o", noisy}).status == 0);
+  const auto a = run_mlslice({"info", clean, "--probe", "50"});
+  CHECK(a.out.find("(2 x spacing)") != std::string::npos);
+  const auto b = run_mlslice({"info", noisy, "--probe", "50"});
+  CHECK(b.out.find("(3 x spacing: noisy)") != std::string::npos);
+}
