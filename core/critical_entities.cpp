@@ -1,9 +1,12 @@
 #include "core/critical_entities.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <numeric>
 #include <sstream>
 
+#include "core/integral_line.hpp"
 #include "core/parallel_for.hpp"
 #include "core/uniform_grid_index.hpp"
 
@@ -170,6 +173,33 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
                                    int& open) {
   const double h = surface.h();
   const PointCloud& cloud = surface.cloud();
+  // Seeds from integral lines: from each given point, a step of 0.5 h in four tangent
+  // directions, then up or down the surface to the plane. These reach the contours that
+  // bound a region however far from it they lie (sqrt(2 δ R) on a surface of radius R).
+  std::vector<Eigen::Vector3d> line_seeds;
+  {
+    const std::size_t stride = std::max<std::size_t>(1, near.size() / 48);
+    std::vector<Eigen::Vector3d> starts;
+    for (std::size_t k = 0; k < near.size(); k += stride) {
+      const MlsSample e = surface.evaluate(near[k], MlsOrder::Gradient);
+      if (e.status != MlsStatus::Ok) continue;
+      const Eigen::Vector3d n = e.grad.normalized();
+      const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d t1 = (a - a.dot(n) * n).normalized(), t2 = n.cross(t1);
+      for (const Eigen::Vector3d& t : {t1, Eigen::Vector3d(-t1), t2, Eigen::Vector3d(-t2)})
+        starts.push_back(near[k] + 0.5 * h * t);
+    }
+    IntegralLineOptions lo;
+    lo.stop_at_height = true;
+    lo.stop_height = plane.height;
+    lo.max_length = radius + 20.0 * h;
+    std::vector<IntegralLine> lines(starts.size());
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const bool up = plane.f(starts[i]) < plane.height;
+      lines[i] = trace_integral_line(surface, plane.f, starts[i], up, lo);
+      if (lines[i].end == LineEnd::ReachedHeight) line_seeds.push_back(lines[i].points.back());
+    }
+  }
   // Seeds: samples within `radius` of the given points and within 1.5 h of the plane.
   std::vector<std::uint32_t> seeds, buf;
   std::vector<char> seen(cloud.size(), 0);
@@ -187,8 +217,10 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
   });
   std::vector<Contour> found;
   open = 0;
-  for (std::uint32_t i : seeds) {
-    const PlanePoint start = refine_on_plane(surface, plane, cloud.points[i]);
+  std::vector<Eigen::Vector3d> all_seeds = line_seeds;
+  for (std::uint32_t i : seeds) all_seeds.push_back(cloud.points[i]);
+  for (const Eigen::Vector3d& seed : all_seeds) {
+    const PlanePoint start = refine_on_plane(surface, plane, seed);
     if (start.status != PlanePointStatus::Ok) continue;
     bool known = false;
     for (const Contour& c : found)

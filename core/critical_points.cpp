@@ -1,6 +1,7 @@
 #include "core/critical_points.hpp"
 
 #include <Eigen/Dense>
+#include <chrono>
 #include <cmath>
 
 #include "core/mls_projection.hpp"
@@ -162,16 +163,29 @@ std::vector<RefinedPoint> find_critical_candidates(const MlsSurface& surface, co
   enum class Outcome : unsigned char { NotCandidate, Converged, Failed };
   std::vector<Outcome> outcome(pre.size(), Outcome::NotCandidate);
   std::vector<RefinedPoint> refined(pre.size());
+  // Step 1, candidates: project, keep φ < ε (Eq. 7).
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::Vector3d> projected(pre.size());
   parallel_for(pre.size(), options.threads, [&](std::size_t k) {
     const Projection p = project_to_surface(surface, cloud.points[pre[k]]);
     if (p.status != ProjectionStatus::Converged) return;
     const double c = f.d.dot(p.normal);
     const double phi = 1.0 - c * c;  // Eq. (7), with |∇f| = 1
     if (phi >= options.phi_epsilon) return;
-    refined[k] = refine_critical_point(surface, f, p.point);
-    outcome[k] = refined[k].status == RefineStatus::Converged ? Outcome::Converged : Outcome::Failed;
-    if (outcome[k] == Outcome::Failed) refined[k].x = p.point;
+    projected[k] = p.point;
+    outcome[k] = Outcome::Failed;  // a candidate; refined below
   });
+  const auto t1 = std::chrono::steady_clock::now();
+  // Step 2, refinement of Eq. (6).
+  parallel_for(pre.size(), options.threads, [&](std::size_t k) {
+    if (outcome[k] == Outcome::NotCandidate) return;
+    refined[k] = refine_critical_point(surface, f, projected[k]);
+    outcome[k] = refined[k].status == RefineStatus::Converged ? Outcome::Converged : Outcome::Failed;
+    if (outcome[k] == Outcome::Failed) refined[k].x = projected[k];
+  });
+  const auto t2 = std::chrono::steady_clock::now();
+  report.seconds_candidates = std::chrono::duration<double>(t1 - t0).count();
+  report.seconds_refine = std::chrono::duration<double>(t2 - t1).count();
   std::vector<RefinedPoint> out;
   for (std::size_t k = 0; k < pre.size(); ++k) {
     if (outcome[k] == Outcome::NotCandidate) continue;

@@ -32,6 +32,7 @@ struct CandidateReport {
   std::size_t candidates = 0;   // φ < ε after projection
   std::size_t converged = 0;
   std::vector<Eigen::Vector3d> not_converged;  // candidates whose refinement failed
+  double seconds_candidates = 0, seconds_refine = 0;
 };
 
 // Solves ∇f + λ∇g = 0, g = 0 (Eq. 6) from `start`.

@@ -76,6 +76,13 @@ IntegralLine trace_integral_line(const MlsSurface& surface, const HeightFunction
       line.end = LineEnd::Flat;
       return line;
     }
+    if (o.stop_at_height && sign * (f(p.point) - o.stop_height) >= 0) {
+      const double a = f(y), b = f(p.point);
+      const double t = (o.stop_height - a) / (b - a);
+      line.points.push_back(y + t * (p.point - y));
+      line.end = LineEnd::ReachedHeight;
+      return line;
+    }
     length += (p.point - y).norm();
     y = p.point;
     line.points.push_back(y);

@@ -19,9 +19,11 @@ struct IntegralLineOptions {
   double stop_slope = 0.02;        // |∇f_M| below this: an extremum or a flat region is reached
   double max_length = 0.0;         // mm; 0: 400 h (callers pass a few model sizes)
   int max_attempts = 20000;        // RKF45 steps tried, accepted or not
+  bool stop_at_height = false;     // end where the line reaches `stop_height`
+  double stop_height = 0.0;
 };
 
-enum class LineEnd { Flat, LeftSurface, TooLong };
+enum class LineEnd { Flat, LeftSurface, TooLong, ReachedHeight };
 
 struct IntegralLine {
   LineEnd end = LineEnd::LeftSurface;

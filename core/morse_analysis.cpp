@@ -26,7 +26,9 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
   CandidateOptions co = o.candidates;
   co.threads = o.threads;
   const std::vector<RefinedPoint> refined = find_critical_candidates(surface, o.f, co, a.candidates);
-  a.timing.emplace_back("candidates_and_refine", clock.lap());
+  clock.lap();
+  a.timing.emplace_back("candidates", a.candidates.seconds_candidates);
+  a.timing.emplace_back("refine", a.candidates.seconds_refine);
   EntityOptions eo = o.entities;
   eo.threads = o.threads;
   a.entities = build_critical_entities(surface, o.f, refined, eo);

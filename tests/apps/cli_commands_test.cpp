@@ -112,7 +112,7 @@ TEST_CASE("analyze writes the JSON and PLY of the bundled double torus", "[cli][
                           "\"genus\": 2",
                           "\"components\": 1",
                           "\"timing_s\":",
-                          "\"candidates_and_refine\":",
+                          "\"candidates\":", "\"refine\":",
                           "\"integral_lines\":",
                           "\"reeb\":",
                           "\"checks_failed\": []"})
