@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
@@ -178,7 +179,7 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
   // bound a region however far from it they lie (sqrt(2 δ R) on a surface of radius R).
   std::vector<Eigen::Vector3d> line_seeds;
   {
-    const std::size_t stride = std::max<std::size_t>(1, near.size() / 48);
+    const std::size_t stride = std::max<std::size_t>(1, near.size() / 16);
     std::vector<Eigen::Vector3d> starts;
     for (std::size_t k = 0; k < near.size(); k += stride) {
       const MlsSample e = surface.evaluate(near[k], MlsOrder::Gradient);
@@ -192,13 +193,18 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
     IntegralLineOptions lo;
     lo.stop_at_height = true;
     lo.stop_height = plane.height;
-    lo.max_length = radius + 20.0 * h;
+    // These lines only need to reach the plane: a looser error and a short budget (a line
+    // started towards a plane it cannot reach, up from a maximum, ends quickly).
+    lo.max_length = 2.0 * radius + 4.0 * h;
+    lo.max_attempts = 300;
+    lo.tolerance_factor = 1e-2;
     std::vector<IntegralLine> lines(starts.size());
-    for (std::size_t i = 0; i < starts.size(); ++i) {
+    parallel_for(starts.size(), 0, [&](std::size_t i) {
       const bool up = plane.f(starts[i]) < plane.height;
       lines[i] = trace_integral_line(surface, plane.f, starts[i], up, lo);
-      if (lines[i].end == LineEnd::ReachedHeight) line_seeds.push_back(lines[i].points.back());
-    }
+    });
+    for (const IntegralLine& line : lines)
+      if (line.end == LineEnd::ReachedHeight) line_seeds.push_back(line.points.back());
   }
   // Seeds: samples within `radius` of the given points and within 1.5 h of the plane.
   std::vector<std::uint32_t> seeds, buf;
@@ -208,7 +214,7 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
     for (std::uint32_t i : buf) {
       if (seen[i]) continue;
       seen[i] = 1;
-      if ((cloud.points[i] - p).norm() <= radius && std::abs(plane.f(cloud.points[i]) - plane.height) < 1.5 * h)
+      if ((cloud.points[i] - p).norm() <= radius && std::abs(plane.f(cloud.points[i]) - plane.height) < 0.5 * h)
         seeds.push_back(i);
     }
   }
@@ -219,23 +225,37 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
   open = 0;
   std::vector<Eigen::Vector3d> all_seeds = line_seeds;
   for (std::uint32_t i : seeds) all_seeds.push_back(cloud.points[i]);
+  // Seeds next to a contour already marched are skipped; the vertices of the contours
+  // found so far are kept in a grid of 0.5 h cells for that test.
+  std::vector<Eigen::Vector3d> marched;
+  std::unique_ptr<UniformGridIndex> marched_index;
+  std::vector<std::uint32_t> hits;
   for (const Eigen::Vector3d& seed : all_seeds) {
+    if (marched_index) {
+      marched_index->radius_search(seed, 0.5 * h, hits);
+      if (!hits.empty()) continue;  // the raw seed already lies on a known contour
+    }
     const PlanePoint start = refine_on_plane(surface, plane, seed);
     if (start.status != PlanePointStatus::Ok) continue;
-    bool known = false;
-    for (const Contour& c : found)
-      if (distance_to_contour(c, start.x) < 0.5 * h) {
-        known = true;
-        break;
-      }
-    if (known) continue;
+    if (marched_index) {
+      marched_index->radius_search(start.x, 0.5 * h, hits);
+      if (!hits.empty()) continue;
+    }
     Contour c = march_contour(surface, plane, start.x, march);
     if (c.status == ContourStatus::Failed) continue;
     // A contour that does not close runs into another critical point on this plane, or
     // into an artefact sheet of the MLS surface at a sharp edge; it is not counted as a
     // boundary of the entity (but remembered, so that its seeds are not tried again).
     if (c.status == ContourStatus::Open) ++open;
+    // Vertices at most 0.5 h apart so that the grid test sees every part of the contour.
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const Eigen::Vector3d& a = c.points[i];
+      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
+      const int pieces = 1 + static_cast<int>((b - a).norm() / (0.25 * h));
+      for (int k = 0; k < pieces; ++k) marched.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+    }
     found.push_back(std::move(c));
+    marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h);
   }
   found.erase(
       std::remove_if(found.begin(), found.end(), [](const Contour& c) { return c.status != ContourStatus::Closed; }),

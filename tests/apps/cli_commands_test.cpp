@@ -139,3 +139,22 @@ TEST_CASE("info raises h to 3 x spacing on a noisy scan", "[cli]") {
   const auto b = run_mlslice({"info", noisy, "--probe", "50"});
   CHECK(b.out.find("(3 x spacing: noisy)") != std::string::npos);
 }
+
+TEST_CASE("analyze keeps the topology of scans with noise of 1 % of their size", "[cli][analyze][noise]") {
+  // The automatic h sees the noise and uses 3 x spacing (docs/mls-surface.md).
+  struct Case {
+    const char* shape;
+    double sigma;  // 1 % of the largest extent
+    const char* summary;
+  };
+  const Case c = GENERATE(Case{"double-torus", 0.45, "χ = -2, genus 2"}, Case{"trefoil", 0.61, "χ = 0, genus 1"},
+                          Case{"box-hole", 0.30, "χ = 0, genus 1"});
+  CAPTURE(c.shape);
+  test::TempDir d;
+  REQUIRE(run_mlslice({"sample", c.shape, "-n", "20000", "--noise", std::to_string(c.sigma), "-o", d.file("c.ply")})
+              .status == 0);
+  const auto r = run_mlslice({"analyze", d.file("c.ply"), "--json", d.file("a.json")});
+  CAPTURE(r.err);
+  CHECK(r.status == 0);
+  CHECK(r.out.find(c.summary) != std::string::npos);
+}
