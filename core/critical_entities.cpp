@@ -1,7 +1,6 @@
 #include "core/critical_entities.hpp"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <memory>
 #include <numeric>
@@ -89,15 +88,43 @@ Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, con
   }
   const double z0 = zsum / static_cast<double>(members.size());
   const double delta = std::max(o.delta_factor * h, 1.5 * (zmax - zmin) + 0.05 * h);
-  // Seed near a subset of members (every k-th), enough to reach every boundary curve.
+  // Seed from the rim of the region: the boundary curves run next to it. On a flat face
+  // the interior members are far from every boundary; the rim members have fewer members
+  // around them (within 1.5 h) than the interior ones. A thin region (a circle of maxima)
+  // is all rim.
+  std::vector<Eigen::Vector3d> rim;
+  if (where.size() > 8) {
+    const UniformGridIndex grid(where, 1.5 * h);
+    std::vector<std::uint32_t> near;
+    std::vector<std::size_t> count(where.size());
+    std::size_t most = 0;
+    for (std::size_t k = 0; k < where.size(); ++k) {
+      grid.radius_search(where[k], 1.5 * h, near);
+      count[k] = near.size();
+      most = std::max(most, count[k]);
+    }
+    for (std::size_t k = 0; k < where.size(); ++k)
+      if (static_cast<double>(count[k]) < 0.6 * static_cast<double>(most)) rim.push_back(where[k]);
+  }
+  if (rim.empty()) rim = where;
   std::vector<Eigen::Vector3d> probe;
-  const std::size_t stride = std::max<std::size_t>(1, where.size() / 400);
-  for (std::size_t k = 0; k < where.size(); k += stride) probe.push_back(where[k]);
+  const std::size_t stride = std::max<std::size_t>(1, rim.size() / 400);
+  for (std::size_t k = 0; k < rim.size(); k += stride) probe.push_back(rim[k]);
+  // Near sharp edges and corners the MLS surface is rounded over a few h and a contour
+  // close to the face may not close (measured on a 100k-point box: open at δ = 1 h and
+  // 2 h, closed at 4 h). A side whose contours do not all close is tried again further
+  // away, up to 4 δ.
   int open_below = 0, open_above = 0;
-  const std::vector<Contour> below =
-      contours_near(surface, SlicePlane{f, z0 - delta}, probe, 2.5 * h + delta, o.march, open_below);
-  const std::vector<Contour> above =
-      contours_near(surface, SlicePlane{f, z0 + delta}, probe, 2.5 * h + delta, o.march, open_above);
+  auto side = [&](double sign, int& open) {
+    std::vector<Contour> cs;
+    for (double d = delta; d <= 4.0 * delta * 1.0001; d *= 2.0) {
+      cs = contours_near(surface, SlicePlane{f, z0 + sign * d}, probe, 2.5 * h + d, o.march, open);
+      if (open == 0) break;
+    }
+    return cs;
+  };
+  const std::vector<Contour> below = side(-1.0, open_below);
+  const std::vector<Contour> above = side(+1.0, open_above);
   const int nb = static_cast<int>(below.size()), na = static_cast<int>(above.size());
   out.below = below;
   out.above = above;

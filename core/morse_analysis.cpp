@@ -58,7 +58,15 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
     fail(s.str());
   }
   for (const auto& s : a.reeb.failures) fail("Reeb graph: " + s);
-  for (const auto& s : a.morse_smale.failures) fail("Morse-Smale complex: " + s);
+  // A line that reaches no entity is a failure when the graph misses an arc because of it;
+  // when the graph still has every arc Table 2 asks for (degenerate entities send lines
+  // from both ends, so one line can be spare), it is reported as a warning.
+  for (const auto& s : a.morse_smale.failures) {
+    if (a.reeb.failures.empty())
+      a.warnings.push_back("Morse-Smale complex: " + s + " (the graph is complete without it)");
+    else
+      fail("Morse-Smale complex: " + s);
+  }
   // ζ(z) from the entities against the arcs crossing z, between consecutive heights.
   for (std::size_t i = 0; i + 1 < ents.size(); ++i) {
     if (ents[i + 1].height - ents[i].height < 1e-9) continue;
@@ -71,7 +79,16 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
     }
   }
   if (!ents.empty() && contour_count(ents, ents.back().height + 1.0) != 0) fail("ζ above the highest entity is not 0");
-  a.warnings = a.entities.warnings;
+  // Every closed surface has a highest and a lowest point.
+  bool has_max = false, has_min = false;
+  for (const CriticalPoint& e : ents) {
+    has_max |= e.type == CriticalType::Max;
+    has_min |= e.type == CriticalType::Min;
+  }
+  if (!has_max || !has_min)
+    fail(std::string("no ") + (!has_max ? "maximum" : "minimum") +
+         " was found: a closed surface has both (its critical points were lost or cancelled)");
+  a.warnings.insert(a.warnings.begin(), a.entities.warnings.begin(), a.entities.warnings.end());
   return a;
 }
 
