@@ -14,6 +14,7 @@ add_library(mlslice_core
   noise_estimate.cpp
   random.cpp
   reeb_graph.cpp
+  slicer.cpp
   spatial_sort.cpp
   uniform_grid_index.cpp
   validate_cloud.cpp

@@ -3,6 +3,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <memory>
+
+#include "core/uniform_grid_index.hpp"
 
 namespace mlslice {
 
@@ -27,7 +30,7 @@ PlanePoint refine_on_plane(const MlsSurface& surface, const SlicePlane& plane, c
     x += step;
     if (len < 1e-10 * h) {
       // Accept only the energy-minimum sheet (see mls_projection.hpp).
-      if (!(e.grad.dot(e.n) > 0)) return out;
+      if (!on_true_sheet(e, x, h)) return out;
       out.status = PlanePointStatus::Ok;
       out.x = x;
       out.grad = e.grad;
@@ -65,7 +68,11 @@ bool march_one_way(const MlsSurface& surface, const SlicePlane& plane, const Pla
         const double turn = std::acos(std::clamp(t.dot(t_next), -1.0, 1.0));
         // Chord error of an arc of curvature κ ≈ turn / chord: κ chord² / 8.
         const double err = chord > 0 ? turn * chord / 8.0 : 0.0;
-        if (chord > 0.25 * s && turn < 0.5 && (err <= o.chord_tol || s <= s_min)) {
+        // At the shortest step a turn of any size is accepted as long as the point lies
+        // ahead: next to sharp edges the MLS contour can have a real corner (a crease),
+        // which no step size would pass with a bounded turn.
+        const bool ahead = (next.x - x).dot(t) > 0.5 * chord;
+        if (chord > 0.25 * s && ((turn < 0.5 && err <= o.chord_tol) || (s <= s_min && ahead))) {
           accepted = true;
           // Next step from the local curvature, to keep the chord error at the tolerance.
           const double kappa = turn / chord;
@@ -77,7 +84,22 @@ bool march_one_way(const MlsSurface& surface, const SlicePlane& plane, const Pla
       if (s <= s_min) break;
       s = std::max(0.5 * s, s_min);
     }
-    if (!accepted) return false;
+    if (!accepted) {
+      // A gap in the zero set (an artefact next to a sharp corner, measured on the box
+      // fixture: about 0.3 mm where its edges meet): leap over it with steps up to 2 h
+      // along the tangent. The chord then cuts the corner by at most the leap.
+      for (double leap : {0.5 * h, h, 2.0 * h}) {
+        next = refine_on_plane(surface, plane, x + leap * t);
+        if (next.status != PlanePointStatus::Ok) continue;
+        t_next = sign * tangent(d, next.grad);
+        if ((next.x - x).dot(t) > 0.25 * leap && t.dot(t_next) > 0) {
+          accepted = true;
+          s = s_min;
+          break;
+        }
+      }
+      if (!accepted) return false;
+    }
     const double chord = (next.x - x).norm();
     travelled += chord;
     // Closing: back within one step of the start, heading towards it, after a detour.
@@ -114,6 +136,49 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
   for (std::size_t i = 1; i < c.points.size(); ++i) c.length += (c.points[i] - c.points[i - 1]).norm();
   if (c.status == ContourStatus::Closed && c.points.size() > 1) c.length += (c.points.front() - c.points.back()).norm();
   return c;
+}
+
+std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlane& plane,
+                                      const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open) {
+  const double h = surface.h();
+  std::vector<Contour> found;
+  open = 0;
+  // Seeds next to a contour already marched are skipped; the vertices of the contours
+  // found so far are kept in a grid of 0.5 h cells for that test.
+  std::vector<Eigen::Vector3d> marched;
+  std::unique_ptr<UniformGridIndex> marched_index;
+  std::vector<std::uint32_t> hits;
+  for (const Eigen::Vector3d& seed : seeds) {
+    if (marched_index) {
+      marched_index->radius_search(seed, 0.5 * h, hits);
+      if (!hits.empty()) continue;  // the raw seed already lies on a known contour
+    }
+    const PlanePoint start = refine_on_plane(surface, plane, seed);
+    if (start.status != PlanePointStatus::Ok) continue;
+    if (marched_index) {
+      marched_index->radius_search(start.x, 0.5 * h, hits);
+      if (!hits.empty()) continue;
+    }
+    Contour c = march_contour(surface, plane, start.x, march);
+    if (c.status == ContourStatus::Failed) continue;
+    // A contour that does not close runs into another critical point on this plane, or
+    // into an artefact sheet of the MLS surface at a sharp edge; it is not counted as a
+    // boundary of the entity (but remembered, so that its seeds are not tried again).
+    if (c.status == ContourStatus::Open) ++open;
+    // Vertices at most 0.5 h apart so that the grid test sees every part of the contour.
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const Eigen::Vector3d& a = c.points[i];
+      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
+      const int pieces = 1 + static_cast<int>((b - a).norm() / (0.25 * h));
+      for (int k = 0; k < pieces; ++k) marched.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+    }
+    found.push_back(std::move(c));
+    marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h);
+  }
+  found.erase(
+      std::remove_if(found.begin(), found.end(), [](const Contour& c) { return c.status != ContourStatus::Closed; }),
+      found.end());
+  return found;
 }
 
 double distance_to_contour(const Contour& c, const Eigen::Vector3d& p) {

@@ -52,6 +52,12 @@ struct Contour {
 Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const Eigen::Vector3d& seed,
                       const MarchOptions& options = {});
 
+// Marches a contour from each seed that does not lie on a contour already marched (within
+// 0.5 h), in seed order. Returns the closed contours; pieces that do not close (the plane
+// touches a critical point, or an artefact sheet near a sharp edge) are counted in `open`.
+std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlane& plane,
+                                      const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open);
+
 // Distance from p to the polyline (closed contours include the closing segment).
 double distance_to_contour(const Contour& c, const Eigen::Vector3d& p);
 

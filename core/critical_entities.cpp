@@ -115,16 +115,18 @@ Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, con
   // 2 h, closed at 4 h). A side whose contours do not all close is tried again further
   // away, up to 4 δ.
   int open_below = 0, open_above = 0;
-  auto side = [&](double sign, int& open) {
+  double below_at = z0 - delta, above_at = z0 + delta;
+  auto side = [&](double sign, int& open, double& at) {
     std::vector<Contour> cs;
     for (double d = delta; d <= 4.0 * delta * 1.0001; d *= 2.0) {
-      cs = contours_near(surface, SlicePlane{f, z0 + sign * d}, probe, 2.5 * h + d, o.march, open);
+      at = z0 + sign * d;
+      cs = contours_near(surface, SlicePlane{f, at}, probe, 2.5 * h + d, o.march, open);
       if (open == 0) break;
     }
     return cs;
   };
-  const std::vector<Contour> below = side(-1.0, open_below);
-  const std::vector<Contour> above = side(+1.0, open_above);
+  const std::vector<Contour> below = side(-1.0, open_below, below_at);
+  const std::vector<Contour> above = side(+1.0, open_above, above_at);
   const int nb = static_cast<int>(below.size()), na = static_cast<int>(above.size());
   out.below = below;
   out.above = above;
@@ -138,6 +140,8 @@ Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, con
   CriticalPoint e;
   e.degenerate = true;
   e.height = z0;
+  e.boundary_below_height = below_at;
+  e.boundary_above_height = above_at;
   e.contours_below = nb;
   e.contours_above = na;
   e.delta_contours = na - nb;
@@ -248,45 +252,9 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
   std::sort(seeds.begin(), seeds.end(), [&](std::uint32_t a, std::uint32_t b) {
     return std::abs(plane.f(cloud.points[a]) - plane.height) < std::abs(plane.f(cloud.points[b]) - plane.height);
   });
-  std::vector<Contour> found;
-  open = 0;
   std::vector<Eigen::Vector3d> all_seeds = line_seeds;
   for (std::uint32_t i : seeds) all_seeds.push_back(cloud.points[i]);
-  // Seeds next to a contour already marched are skipped; the vertices of the contours
-  // found so far are kept in a grid of 0.5 h cells for that test.
-  std::vector<Eigen::Vector3d> marched;
-  std::unique_ptr<UniformGridIndex> marched_index;
-  std::vector<std::uint32_t> hits;
-  for (const Eigen::Vector3d& seed : all_seeds) {
-    if (marched_index) {
-      marched_index->radius_search(seed, 0.5 * h, hits);
-      if (!hits.empty()) continue;  // the raw seed already lies on a known contour
-    }
-    const PlanePoint start = refine_on_plane(surface, plane, seed);
-    if (start.status != PlanePointStatus::Ok) continue;
-    if (marched_index) {
-      marched_index->radius_search(start.x, 0.5 * h, hits);
-      if (!hits.empty()) continue;
-    }
-    Contour c = march_contour(surface, plane, start.x, march);
-    if (c.status == ContourStatus::Failed) continue;
-    // A contour that does not close runs into another critical point on this plane, or
-    // into an artefact sheet of the MLS surface at a sharp edge; it is not counted as a
-    // boundary of the entity (but remembered, so that its seeds are not tried again).
-    if (c.status == ContourStatus::Open) ++open;
-    // Vertices at most 0.5 h apart so that the grid test sees every part of the contour.
-    for (std::size_t i = 0; i < c.points.size(); ++i) {
-      const Eigen::Vector3d& a = c.points[i];
-      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
-      const int pieces = 1 + static_cast<int>((b - a).norm() / (0.25 * h));
-      for (int k = 0; k < pieces; ++k) marched.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
-    }
-    found.push_back(std::move(c));
-    marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h);
-  }
-  found.erase(
-      std::remove_if(found.begin(), found.end(), [](const Contour& c) { return c.status != ContourStatus::Closed; }),
-      found.end());
+  std::vector<Contour> found = march_from_seeds(surface, plane, all_seeds, march, open);
   return found;
 }
 

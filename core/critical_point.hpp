@@ -34,7 +34,9 @@ struct CriticalPoint {
   // below.
   bool degenerate = false;
   std::vector<Eigen::Vector3d> members;
-  std::vector<std::vector<Eigen::Vector3d>> boundary;
+  std::vector<std::vector<Eigen::Vector3d>> boundary;  // contours_below first, then above
+  double boundary_below_height = 0.0;                  // the planes those contours lie in
+  double boundary_above_height = 0.0;
   int contours_below = 0;  // contours just below the entity that end at it
   int contours_above = 0;  // contours just above that start at it
   int delta_contours = 0;  // contours_above - contours_below

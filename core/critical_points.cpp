@@ -83,7 +83,7 @@ RefinedPoint refine_critical_point(const MlsSurface& surface, const HeightFuncti
     const double residual_dir = (f.d + lambda * e.grad / sg).norm();
     const double residual_g = std::abs(e.g) / e.grad.norm();
     if ((len < 1e-9 * h || residual_dir < 1e-9) && residual_dir < 1e-6 && residual_g < 1e-8 * h) {
-      out.status = e.grad.dot(e.n) > 0 ? RefineStatus::Converged : RefineStatus::LeftSurface;
+      out.status = on_true_sheet(e, x, h) ? RefineStatus::Converged : RefineStatus::LeftSurface;
       out.x = x;
       out.lambda = lambda * sg / e.grad.norm();  // λ for the unit-length ∇g at x
       return out;

@@ -3,6 +3,7 @@
 // over a given neighbour set. This is the arithmetic kernel of MlsSurface; it is a
 // template so that the derivative tests can run it in long double.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,16 @@ struct MlsLocal {
   T weight_sum = 0;              // Σ θ_i
   int neighbours = 0;            // samples with θ_i > 0
 };
+
+// True for a zero of g on the surface, false for the false zero sheet about h away
+// (f(d) = 2d(1 - d²/h²) also vanishes at d = ±h). The test is the distance to the
+// weighted-centroid plane, which is ~h on the false sheet and ~κh² on the surface. (The
+// sign of n·∇g, an energy minimum along n, tells the same on smooth parts but fails next
+// to sharp edges, where n(x) and ∇g part: measured on the box's vertical edges.)
+template <class T>
+bool on_true_sheet(const MlsLocal<T>& e, const Eigen::Matrix<T, 3, 1>& x, double h) {
+  return e.status == MlsStatus::Ok && std::abs((x - e.centroid).dot(e.n)) < T(0.5 * h);
+}
 
 // Evaluates at x using the samples `neighbours` (indices into points/normals). Samples
 // beyond the kernel's cutoff contribute nothing, so any superset of the true neighbour

@@ -72,7 +72,7 @@ Projection project_to_surface(const MlsSurface& surface, const Eigen::Vector3d& 
       out.point = x;
       out.normal = e.grad / std::sqrt(gg);
       out.residual = std::abs(e.g) / std::sqrt(gg);
-      out.status = e.grad.dot(e.n) > 0.0 ? ProjectionStatus::Converged : ProjectionStatus::FalseSheet;
+      out.status = on_true_sheet(e, x, h) ? ProjectionStatus::Converged : ProjectionStatus::FalseSheet;
       return out;
     }
   }

@@ -9,8 +9,9 @@
 //     repeated until the move is below 0.05 h. The centroid plane has no false sheet:
 //     it is a (biased) local fit, reliable from anywhere inside the support;
 //  2. Newton on g along ∇g from there, each step capped at 0.5 h, until the step is
-//     below `tolerance` · h. The result is accepted only where n·∇g > 0, i.e. on the
-//     energy minimum (true) sheet; a stop on the false sheet is reported as such.
+//     below `tolerance` · h. The result is accepted only on the true sheet (within 0.5 h
+//     of the weighted-centroid plane; the false sheet is about h away, see on_true_sheet
+//     in mls_evaluate.hpp); a stop on the false sheet is reported as such.
 #include "core/mls_surface.hpp"
 
 namespace mlslice {

@@ -15,6 +15,7 @@ add_executable(mlslice_core_tests
   core/mls_projection_test.cpp
   core/noise_estimate_test.cpp
   core/reeb_graph_test.cpp
+  core/slicer_test.cpp
   core/spatial_sort_test.cpp
   core/uniform_grid_index_test.cpp
   core/validate_cloud_test.cpp

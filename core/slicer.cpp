@@ -1,0 +1,205 @@
+#include "core/slicer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/parallel_for.hpp"
+
+namespace mlslice {
+
+std::vector<double> layer_heights(double zmin, double zmax, double layer_height, double z_origin) {
+  std::vector<double> z;
+  if (!(layer_height > 0) || !(zmax > zmin)) return z;
+  const long first = static_cast<long>(std::ceil((zmin - z_origin) / layer_height - 0.5));
+  for (long k = std::max(first, 0L);; ++k) {
+    const double at = z_origin + (static_cast<double>(k) + 0.5) * layer_height;
+    if (at > zmax) break;
+    if (at >= zmin) z.push_back(at);
+    if (z.size() > 10000000) break;
+  }
+  return z;
+}
+
+std::string to_string(LayerStatus status) {
+  switch (status) {
+    case LayerStatus::Ok:
+      return "ok";
+    case LayerStatus::Recovered:
+      return "recovered";
+    case LayerStatus::Mismatch:
+      return "mismatch";
+  }
+  return "unknown";
+}
+
+namespace {
+
+double signed_area(const std::vector<Eigen::Vector2d>& p) {
+  double a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& u = p[i];
+    const auto& v = p[(i + 1) % p.size()];
+    a += u.x() * v.y() - v.x() * u.y();
+  }
+  return 0.5 * a;
+}
+
+bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto& a = poly[i];
+    const auto& b = poly[j];
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
+                  const MarchOptions& march) {
+  Layer layer;
+  layer.z = z;
+  const double h = surface.h();
+  const auto& ents = analysis.entities.entities;
+  // Departure from the paper: a plane exactly through a critical point would cut a
+  // figure-8 or a flat face, not simple closed curves; the paper merges sub-contours there
+  // (Figure 5). We slice 1e-3 h above the critical height instead, which gives the simple
+  // contours just above the event (a degenerate maximum: nothing; a degenerate minimum:
+  // its boundary) and moves no vertex by more than that.
+  // An ordinary minimum is passed downward instead (its slice just above is a dot-sized
+  // loop; just below, nothing), so that an extremum never leaves a contour smaller than
+  // the chord tolerance.
+  double zs = z;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool moved = false;
+    for (const CriticalPoint& e : ents)
+      if (std::abs(e.height - zs) < 1e-3 * h) {
+        const bool down = e.type == CriticalType::Min && !e.degenerate;
+        zs = e.height + (down ? -1e-3 : 1e-3) * h;
+        moved = true;
+      }
+    if (!moved) break;
+  }
+  layer.z_sliced = zs;
+  layer.zeta = contour_count(ents, zs);
+  const SlicePlane plane{f, zs};
+  // Seeds: where each Reeb arc crosses the plane (its polyline runs downward).
+  std::vector<Eigen::Vector3d> seeds;
+  for (const GraphArc& arc : analysis.reeb.arcs) {
+    const double top = ents[static_cast<std::size_t>(arc.upper)].height;
+    const double bottom = ents[static_cast<std::size_t>(arc.lower)].height;
+    if (!(bottom < zs && zs < top)) continue;
+    const auto& p = arc.polyline;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      const double a = f(p[i - 1]), b = f(p[i]);
+      if ((a - zs) * (b - zs) <= 0 && a != b) {
+        seeds.push_back(p[i - 1] + (a - zs) / (a - b) * (p[i] - p[i - 1]));
+        break;
+      }
+    }
+  }
+  std::vector<Contour> contours = march_from_seeds(surface, plane, seeds, march, layer.open_pieces);
+  // Paper, "When slicing plane contains degenerate region": next to a degenerate entity
+  // (between it and the plane where its boundary contours were found, the band where the
+  // MLS surface rounds a sharp edge and marching may not close) the entity's boundary is
+  // the contour. Those boundary contours replace the marched ones near them.
+  if (static_cast<int>(contours.size()) != layer.zeta) {
+    for (const CriticalPoint& e : ents) {
+      if (!e.degenerate) continue;
+      const bool in_above = e.height < zs && zs < e.boundary_above_height;
+      const bool in_below = e.boundary_below_height < zs && zs < e.height;
+      if (!in_above && !in_below) continue;
+      const std::size_t from = in_above ? static_cast<std::size_t>(e.contours_below) : 0;
+      const std::size_t to = in_above ? e.boundary.size() : static_cast<std::size_t>(e.contours_below);
+      // Marched contours of this band (next to the region's members) give way to the
+      // region's boundary contours, moved onto this plane.
+      auto near_region = [&](const Contour& m) {
+        if (m.points.empty()) return false;
+        const std::size_t stride = std::max<std::size_t>(1, e.members.size() / 2000);
+        for (std::size_t k = 0; k < e.members.size(); k += stride)
+          if ((e.members[k] - m.points.front()).norm() < 3.0 * h) return true;
+        return false;
+      };
+      contours.erase(std::remove_if(contours.begin(), contours.end(), near_region), contours.end());
+      for (std::size_t b = from; b < to && b < e.boundary.size(); ++b) {
+        Contour c;
+        c.status = ContourStatus::Closed;
+        for (const Eigen::Vector3d& p : e.boundary[b]) c.points.push_back(p + (zs - f(p)) * f.d);
+        contours.push_back(std::move(c));
+      }
+      layer.warnings.push_back("z = " + std::to_string(z) + ": next to the degenerate " + to_string(e.type) +
+                               " at z = " + std::to_string(e.height) + ", its boundary is used as the contour");
+    }
+  }
+  if (static_cast<int>(contours.size()) != layer.zeta) {
+    // Recovery: seeds from every sample near the plane, nearest first.
+    const PointCloud& cloud = surface.cloud();
+    std::vector<std::pair<double, std::uint32_t>> near;
+    for (std::uint32_t i = 0; i < cloud.size(); ++i) {
+      const double d = std::abs(f(cloud.points[i]) - zs);
+      if (d < 0.5 * h) near.emplace_back(d, i);
+    }
+    std::sort(near.begin(), near.end());
+    std::vector<Eigen::Vector3d> more = seeds;
+    for (const auto& [d, i] : near) more.push_back(cloud.points[i]);
+    int open = 0;
+    std::vector<Contour> again = march_from_seeds(surface, plane, more, march, open);
+    std::ostringstream w;
+    w << "z = " << z << ": " << contours.size() << " contour(s) from the Reeb graph's seeds, ζ = " << layer.zeta;
+    if (static_cast<int>(again.size()) == layer.zeta) {
+      layer.status = LayerStatus::Recovered;
+      w << "; recovered with seeds from the samples";
+    } else {
+      layer.status = LayerStatus::Mismatch;
+      w << "; " << again.size() << " with seeds from every sample near the plane";
+    }
+    layer.warnings.push_back(w.str());
+    contours = std::move(again);
+    layer.open_pieces = open;
+  }
+  Eigen::Vector3d u, v;
+  f.frame(u, v);
+  for (const Contour& c : contours) {
+    SliceContour s;
+    for (const auto& p : c.points) s.points.emplace_back(p.dot(u), p.dot(v));
+    s.area = signed_area(s.points);
+    layer.vertices += s.points.size();
+    layer.contours.push_back(std::move(s));
+  }
+  // Nesting, once per layer: depth = number of contours around the first vertex.
+  for (std::size_t i = 0; i < layer.contours.size(); ++i) {
+    int depth = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < layer.contours.size(); ++j) {
+      if (i == j || !inside(layer.contours[j].points, layer.contours[i].points.front())) continue;
+      ++depth;
+      if (std::abs(layer.contours[j].area) < best) {
+        best = std::abs(layer.contours[j].area);
+        layer.contours[i].parent = static_cast<int>(j);
+      }
+    }
+    layer.contours[i].outer = depth % 2 == 0;
+    // The marching direction (from the outward normal) must agree with the nesting.
+    if (layer.contours[i].outer != (layer.contours[i].area > 0)) {
+      std::ostringstream w;
+      w << "z = " << z << ": contour " << i << " runs " << (layer.contours[i].area > 0 ? "counter-" : "")
+        << "clockwise but is " << (layer.contours[i].outer ? "an outer boundary" : "a hole")
+        << " by nesting (normals pointing inward?)";
+      layer.warnings.push_back(w.str());
+    }
+  }
+  return layer;
+}
+
+std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f,
+                                const std::vector<double>& heights, const SliceOptions& options) {
+  std::vector<Layer> layers(heights.size());
+  parallel_for(heights.size(), options.threads,
+               [&](std::size_t k) { layers[k] = slice_layer(surface, analysis, f, heights[k], options.march); });
+  return layers;
+}
+
+}  // namespace mlslice

@@ -1,0 +1,50 @@
+#pragma once
+// Topologically guaranteed slicing (paper, "Topologically enhanced slicing algorithm"):
+// seeds where the enhanced Reeb graph's arcs cross each plane, contours marched along
+// plane ∩ surface, and the count checked against ζ(z) on every layer.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/morse_analysis.hpp"
+
+namespace mlslice {
+
+// Plane heights z_origin + (k + 1/2) H for every k whose plane lies inside [zmin, zmax].
+std::vector<double> layer_heights(double zmin, double zmax, double layer_height, double z_origin);
+
+struct SliceContour {
+  std::vector<Eigen::Vector2d> points;  // closed (first point not repeated), in the plane's (u, v) frame
+  double area = 0.0;                    // signed: > 0 counter-clockwise seen from +d
+  bool outer = true;                    // from the nesting depth (even: outer, odd: hole)
+  int parent = -1;                      // index of the innermost contour containing it
+};
+
+enum class LayerStatus { Ok, Recovered, Mismatch };
+std::string to_string(LayerStatus status);
+
+struct Layer {
+  double z = 0.0;         // the requested height
+  double z_sliced = 0.0;  // the height sliced (moved off a critical height, see slicer.cpp)
+  int zeta = 0;           // ζ(z_sliced) from the Reeb graph
+  LayerStatus status = LayerStatus::Ok;
+  std::vector<SliceContour> contours;
+  std::size_t vertices = 0;
+  int open_pieces = 0;  // marched pieces that did not close
+  std::vector<std::string> warnings;
+};
+
+struct SliceOptions {
+  MarchOptions march;  // chord_tol: --chord-tol (default 0.005 mm)
+  unsigned threads = 0;
+};
+
+Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
+                  const MarchOptions& march);
+
+// Slices every height; layers are independent and sliced in parallel, with the same
+// result for any thread count.
+std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f,
+                                const std::vector<double>& heights, const SliceOptions& options);
+
+}  // namespace mlslice

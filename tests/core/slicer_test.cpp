@@ -1,0 +1,154 @@
+// Slicing the clean analytic shapes: on every layer the number of closed contours equals
+// ζ(z) and the exact analytic slice, contours are oriented by their nesting, simple, and
+// close to the true surface.
+#include "core/slicer.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "support/fixtures.hpp"
+
+using namespace mlslice;
+
+namespace {
+
+int exact_count(ShapeKind kind, double z) {
+  const double a = std::abs(z);
+  switch (kind) {
+    case ShapeKind::Sphere:
+      return a < 10 ? 1 : 0;
+    case ShapeKind::TorusFlat:
+      return a < 4 ? 2 : 0;
+    case ShapeKind::TorusStanding:
+      return a < 6 ? 2 : a < 14 ? 1 : 0;
+    case ShapeKind::DoubleTorus:
+      return a > 22.5 ? 0 : (a > 7 && a < 13) ? 2 : 1;
+    case ShapeKind::Box:
+      return a < 6 ? 1 : 0;
+    case ShapeKind::BoxWithHole:
+      return a < 6 ? 2 : 0;
+    default:
+      return -1;
+  }
+}
+
+bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                    const Eigen::Vector2d& d) {
+  auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return o1 * o2 < 0 && o3 * o4 < 0;
+}
+
+bool simple(const SliceContour& c) {
+  const std::size_t n = c.points.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;
+      if (segments_cross(c.points[i], c.points[(i + 1) % n], c.points[j], c.points[(j + 1) % n])) return false;
+    }
+  return true;
+}
+
+std::vector<Layer> slice_fixture(const test::SampledSurface& s, const MorseAnalysis& a, double step) {
+  const BoundingBox b = s.shape->bounds();
+  std::vector<double> z = layer_heights(b.min.z(), b.max.z(), step, b.min.z());
+  // Planes exactly at the critical heights too (saddles, flat faces, circles of extrema).
+  for (const CriticalPoint& e : a.entities.entities) z.push_back(e.height);
+  SliceOptions o;
+  o.march.chord_tol = 0.02;
+  return slice_layers(*s.surface, a, HeightFunction{}, z, o);
+}
+
+bool used_region_boundary(const Layer& l) {
+  for (const auto& w : l.warnings)
+    if (w.find("its boundary is used") != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("smooth shapes: every layer has the exact number of contours, ζ(z) agrees", "[slice]") {
+  const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusFlat, ShapeKind::TorusStanding, ShapeKind::DoubleTorus);
+  CAPTURE(shape_name(kind));
+  const auto s = test::sampled_surface(kind, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  const std::vector<Layer> layers = slice_fixture(s, a, 0.5);
+  for (const Layer& l : layers) {
+    CAPTURE(l.z, l.z_sliced, l.warnings);
+    CHECK(static_cast<int>(l.contours.size()) == l.zeta);
+    CHECK(l.status != LayerStatus::Mismatch);
+    // The exact slice, away from the critical heights (the MLS moves them by ~κ h²).
+    bool near_critical = false;
+    for (const CriticalPoint& e : a.entities.entities) near_critical |= std::abs(e.height - l.z) < 0.3;
+    if (!near_critical) CHECK(static_cast<int>(l.contours.size()) == exact_count(kind, l.z));
+    for (const SliceContour& c : l.contours) {
+      CHECK(c.outer == (c.area > 0));  // outer counter-clockwise, holes clockwise
+      // Chord tolerance plus the MLS bias, about κ h² (mls-surface.md). A plane through a
+      // degenerate entity takes the entity's boundary contour, found up to 4 δ away in
+      // height: not checked here.
+      if (used_region_boundary(l)) continue;
+      for (const auto& p : c.points)
+        REQUIRE(s.shape->distance(Eigen::Vector3d(p.x(), p.y(), l.z_sliced)) < 0.02 + 0.5 * s.h * s.h);
+    }
+  }
+  // Simple (no self-intersection), on a few layers.
+  for (std::size_t k = 0; k < layers.size(); k += 7)
+    for (const SliceContour& c : layers[k].contours) CHECK(simple(c));
+}
+
+TEST_CASE("sharp-edged shapes: a layer whose count differs from ζ(z) is never silent", "[slice]") {
+  // Known limit (docs/slicing.md): next to the boxes' sharp vertical edges the MLS zero set
+  // can break, and a few layers do not close. The guarantee check must report each.
+  const auto kind = GENERATE(ShapeKind::Box, ShapeKind::BoxWithHole);
+  CAPTURE(shape_name(kind));
+  const auto s = test::sampled_surface(kind, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  const std::vector<Layer> layers = slice_fixture(s, a, 0.25);
+  std::size_t mismatches = 0;
+  for (const Layer& l : layers) {
+    CAPTURE(l.z, l.warnings);
+    if (static_cast<int>(l.contours.size()) != l.zeta) {
+      ++mismatches;
+      CHECK(l.status == LayerStatus::Mismatch);
+      CHECK(!l.warnings.empty());
+    }
+    for (const SliceContour& c : l.contours) {
+      if (used_region_boundary(l)) continue;
+      // At sharp edges the MLS surface is rounded over about h (measured up to 0.57 h at the
+      // boxes' corners).
+      for (const auto& p : c.points) REQUIRE(s.shape->distance(Eigen::Vector3d(p.x(), p.y(), l.z_sliced)) < 0.02 + s.h);
+    }
+  }
+  CHECK(mismatches <= layers.size() / 10);  // measured: 3 of 48 (box), 1 of 48 (box with hole)
+}
+
+TEST_CASE("layer heights sit at the middle of each layer", "[slice]") {
+  const auto z = layer_heights(0.0, 1.0, 0.25, 0.0);
+  REQUIRE(z.size() == 4);
+  for (int k = 0; k < 4; ++k) CHECK(z[static_cast<std::size_t>(k)] == Approx(0.125 + 0.25 * k));
+  const auto w = layer_heights(0.0, 1.0, 0.3, -0.2);  // -0.05 is below the surface
+  REQUIRE(w.size() == 3);
+  CHECK(w[0] == Approx(0.25));
+  CHECK(w[2] == Approx(0.85));
+}
+
+TEST_CASE("slicing gives the same contours for any thread count", "[slice]") {
+  const auto s = test::sampled_surface(ShapeKind::TrefoilTube, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  const auto z = layer_heights(-13, 13, 1.0, -13);
+  SliceOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  one.march.chord_tol = two.march.chord_tol = 0.02;
+  const auto l1 = slice_layers(*s.surface, a, HeightFunction{}, z, one);
+  const auto l2 = slice_layers(*s.surface, a, HeightFunction{}, z, two);
+  REQUIRE(l1.size() == l2.size());
+  for (std::size_t k = 0; k < l1.size(); ++k) {
+    REQUIRE(l1[k].contours.size() == l2[k].contours.size());
+    for (std::size_t c = 0; c < l1[k].contours.size(); ++c)
+      REQUIRE(l1[k].contours[c].points == l2[k].contours[c].points);
+  }
+}
