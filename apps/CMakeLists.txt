@@ -4,6 +4,8 @@ add_executable(mlslice
   main.cpp
   command_analyze.cpp
   command_bench.cpp
+  command_inspect.cpp
+  command_slice.cpp
   command_info.cpp
   command_sample.cpp
   input_options.cpp

@@ -12,5 +12,7 @@ int run_info(const Args& args);
 int run_sample(const Args& args);
 int run_bench(const Args& args);
 int run_analyze(const Args& args);
+int run_slice(const Args& args);
+int run_inspect(const Args& args);
 
 }  // namespace mlslice

@@ -34,6 +34,8 @@ const char* kOverview =
     "commands:\n"
     "  info FILE      validate a point cloud and report its MLS parameters\n"
     "  analyze FILE   critical points, Morse-Smale complex and Reeb graph (JSON, PLY)\n"
+    "  slice FILE     layers as CLI, SLC and SVG, checked against the Reeb graph\n"
+    "  inspect FILE   layers, contours and bounding box of a CLI or SLC file\n"
     "  sample SHAPE   write a point cloud sampled on an analytic surface\n"
     "  bench          measure MLS evaluation and neighbour-search speed\n"
     "\n"
@@ -59,9 +61,12 @@ int dispatch(int argc, char** argv) {
   }
   if (command == "info") return run_info(args);
   if (command == "analyze") return run_analyze(args);
+  if (command == "slice") return run_slice(args);
+  if (command == "inspect") return run_inspect(args);
   if (command == "sample") return run_sample(args);
   if (command == "bench") return run_bench(args);
-  throw po::error("unknown command '" + command + "', expected info, analyze, sample or bench (see mlslice --help)");
+  throw po::error("unknown command '" + command +
+                  "', expected info, analyze, slice, inspect, sample or bench (see mlslice --help)");
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 # Needs build/bin/mlslice (./scripts/demo.sh builds it) and python3 (for the JSON).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-B=build/bin/mlslice
+B=${MLSLICE:-build/bin/mlslice}  # the binary (MLSLICE=... to use a copy while rebuilding)
 n=20000 seed=7 factors="auto 2 3" levels="0 0.0025 0.005 0.01"
 while getopts "n:s:f:z:" opt; do
   case $opt in

@@ -10,8 +10,10 @@ add_library(mlslice_io
   ply_header.cpp
   point_cloud_normals.cpp
   point_format.cpp
+  read_layers.cpp
   read_point_cloud.cpp
   write_graph_ply.cpp
+  write_layers.cpp
   text_records.cpp
   write_point_cloud.cpp
 )

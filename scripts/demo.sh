@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds build/bin/mlslice and runs the main job on the bundled
 # examples: validate the clouds and report their MLS surface, then the Morse analysis of
-# the double torus into out/ (slicing to layer files comes with the next issues).
+# the double torus, then layers of the standing torus as CLI, SLC and SVG, all into out/.
 source "$(dirname "$0")/common.sh"
 install_packages
 build
@@ -16,3 +16,9 @@ echo "== mlslice analyze examples/double-torus.ply (critical points and Reeb gra
 mkdir -p out
 build/bin/mlslice analyze examples/double-torus.ply --json out/double-torus.analysis.json --ply out/double-torus.arcs.ply
 echo "written: out/double-torus.analysis.json, out/double-torus.arcs.ply"
+echo
+echo "== mlslice slice examples/torus-standing.ply into out/ (CLI, SLC, SVG, JSON report)"
+build/bin/mlslice slice examples/torus-standing.ply -o out/torus-standing.cli -o out/torus-standing.slc \
+  -o out/torus-standing.svg --layer-height 0.2 --report out/torus-standing.report.json
+build/bin/mlslice inspect out/torus-standing.cli
+echo "written: out/torus-standing.cli, .slc, .svg, .report.json"

@@ -30,6 +30,7 @@ add_executable(mlslice_io_tests
   io/json_writer_test.cpp
   io/point_cloud_normals_test.cpp
   io/read_point_cloud_test.cpp
+  io/write_layers_test.cpp
 )
 target_link_libraries(mlslice_io_tests PRIVATE mlslice_io mlslice_test_main)
 target_compile_definitions(mlslice_io_tests PRIVATE MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -136,6 +136,7 @@ TEST_CASE("bad option values name the option", "[cli][bad]") {
   expect_error({"info", f, "--normals", "maybe"}, "--normals: 'maybe', expected auto, file or estimate");
   expect_error({"info", f, "--format", "stl"}, "--format: 'stl', expected ply, xyz, pwn or off");
   expect_error({"info", f, "--normal-k", "1"}, "--normal-k: 1, expected 3 to 1000");
-  expect_error({"bogus"}, "unknown command 'bogus', expected info, analyze, sample or bench (see mlslice --help)");
+  expect_error({"bogus"},
+               "unknown command 'bogus', expected info, analyze, slice, inspect, sample or bench (see mlslice --help)");
   expect_error({"info"}, "the option '--input' is required but missing");
 }

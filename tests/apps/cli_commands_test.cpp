@@ -23,7 +23,7 @@ TEST_CASE("help and version for the program and every command", "[cli]") {
   r = run_mlslice({"--version"});
   CHECK(r.status == 0);
   CHECK(r.out.find("mlslice ") == 0);
-  for (const char* cmd : {"info", "analyze", "sample", "bench"}) {
+  for (const char* cmd : {"info", "analyze", "slice", "inspect", "sample", "bench"}) {
     r = run_mlslice({cmd, "--help"});
     CAPTURE(cmd);
     CHECK(r.status == 0);
@@ -112,7 +112,8 @@ TEST_CASE("analyze writes the JSON and PLY of the bundled double torus", "[cli][
                           "\"genus\": 2",
                           "\"components\": 1",
                           "\"timing_s\":",
-                          "\"candidates\":", "\"refine\":",
+                          "\"candidates\":",
+                          "\"refine\":",
                           "\"integral_lines\":",
                           "\"reeb\":",
                           "\"checks_failed\": []"})
@@ -157,4 +158,41 @@ TEST_CASE("analyze keeps the topology of scans with noise of 1 % of their size",
   CAPTURE(r.err);
   CHECK(r.status == 0);
   CHECK(r.out.find(c.summary) != std::string::npos);
+}
+
+TEST_CASE("slice writes CLI, SLC and SVG that inspect reads back, every layer matching ζ", "[cli][slice]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  const auto r = run_mlslice({"slice", example, "-o", d.file("a.cli"), "-o", d.file("a.slc"), "-o", d.file("a.svg"),
+                              "--layer-height", "1.0", "--report", d.file("r.json"), "--strict"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("45 layers") != std::string::npos);
+  CHECK(r.out.find("0 layer(s) differing from ζ(z); genus 2") != std::string::npos);
+  const auto cli = run_mlslice({"inspect", d.file("a.cli")});
+  CHECK(cli.out.find("cli-ascii, units 1 mm, 45 layers") != std::string::npos);
+  const auto slc = run_mlslice({"inspect", d.file("a.slc")});
+  CHECK(slc.out.find("slc, units 1 mm, 45 layers") != std::string::npos);
+  CHECK(slurp(d.file("a.svg")).find("<svg") == 0);
+  const std::string report = slurp(d.file("r.json"));
+  for (const char* key : {"\"layers\":", "\"zeta\":", "\"status\": \"ok\"", "\"mismatched_layers\": 0",
+                          "\"mls\":", "\"timing_s\":", "\"slice\":"})
+    CHECK(report.find(key) != std::string::npos);
+}
+
+TEST_CASE("slice output is byte-identical for any thread count", "[cli][slice]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  REQUIRE(run_mlslice({"slice", example, "-o", d.file("1.cli"), "--threads", "1", "--layer-height", "2"}).status == 0);
+  REQUIRE(run_mlslice({"slice", example, "-o", d.file("2.cli"), "--threads", "2", "--layer-height", "2"}).status == 0);
+  CHECK(slurp(d.file("1.cli")) == slurp(d.file("2.cli")));
+}
+
+TEST_CASE("slice refuses a bad output format and writes nothing", "[cli][slice]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  const auto r = run_mlslice({"slice", example, "-o", d.file("a.stl")});
+  CHECK(r.status == 1);
+  CHECK(r.err == "error: " + d.file("a.stl") + ": unknown layer format '.stl', expected .cli, .slc or .svg\n");
+  CHECK(d.entries().empty());
 }

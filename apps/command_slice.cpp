@@ -1,0 +1,186 @@
+// mlslice slice INPUT -o OUT [-o OUT2 ...]: topologically guaranteed layers as CLI, SLC
+// and SVG, with a JSON report.
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "apps/command_line.hpp"
+#include "apps/input_options.hpp"
+#include "apps/timer.hpp"
+#include "core/input_error.hpp"
+#include "core/slicer.hpp"
+#include "io/atomic_file.hpp"
+#include "io/json_writer.hpp"
+#include "io/write_layers.hpp"
+
+namespace mlslice {
+
+namespace po = boost::program_options;
+
+namespace {
+
+std::vector<double> parse_planes(const std::string& text) {
+  std::vector<double> z;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v))
+      throw InputError("--planes: '" + item + "' is not a number, expected z1,z2,...");
+    z.push_back(v);
+  }
+  if (z.empty()) throw InputError("--planes: expected z1,z2,...");
+  std::sort(z.begin(), z.end());
+  return z;
+}
+
+void write_report(const std::string& path, const PreparedInput& in, const MorseAnalysis& a,
+                  const std::vector<Layer>& layers, const StageTimes& timing, double chord_tol) {
+  AtomicFile file(path);
+  JsonWriter j(file.stream());
+  j.begin_object();
+  j.field("file", in.path);
+  j.key("mls").begin_object();
+  j.field("points", in.cloud.size()).field("h", in.h).field("average_spacing", in.average_spacing);
+  j.field("h_automatic", in.h_automatic).field("noise_sigma", in.noise_sigma);
+  j.field("cutoff", in.surface->kernel().cutoff()).field("normals", in.normals_estimated ? "estimated" : "file");
+  j.end_object();
+  j.field("chord_tol", chord_tol);
+  j.field("euler_characteristic", a.euler_characteristic).field("genus", a.genus);
+  j.key("critical_points").begin_array();
+  for (const CriticalPoint& e : a.entities.entities) {
+    j.begin_object();
+    j.field("id", e.id).field("type", to_string(e.type)).field("z", e.height).field("position", e.position);
+    j.field("degenerate", e.degenerate).field("delta_contours", e.delta_contours);
+    j.end_object();
+  }
+  j.end_array();
+  std::size_t mismatches = 0;
+  j.key("layers").begin_array();
+  for (const Layer& l : layers) {
+    mismatches += l.status == LayerStatus::Mismatch;
+    j.begin_object();
+    j.field("z", l.z).field("z_sliced", l.z_sliced).field("contours", l.contours.size()).field("zeta", l.zeta);
+    j.field("vertices", l.vertices).field("status", to_string(l.status));
+    if (!l.warnings.empty()) {
+      j.key("warnings").begin_array();
+      for (const auto& w : l.warnings) j.value(w);
+      j.end_array();
+    }
+    j.end_object();
+  }
+  j.end_array();
+  j.field("mismatched_layers", mismatches);
+  j.key("analysis_checks_failed").begin_array();
+  for (const auto& s : a.failures) j.value(s);
+  j.end_array();
+  j.key("timing_s").begin_object();
+  for (const auto& [stage, s] : timing) j.field(stage, s);
+  j.end_object();
+  j.end_object();
+  file.commit();
+}
+
+}  // namespace
+
+int run_slice(const Args& args) {
+  InputOptions input;
+  std::string file, planes, report, cli_format = "ascii";
+  std::vector<std::string> outputs;
+  double layer_height = 0.1, chord_tol = 0.005, cli_units = 1.0;
+  double z_origin = 0;
+  bool strict = false, stamp = false;
+  unsigned threads = 0;
+  po::options_description options("Options");
+  options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")(
+      "output,o", po::value(&outputs)->required(), "layer file: .cli, .slc or .svg (repeat for several)")(
+      "layer-height", po::value(&layer_height)->default_value(0.1),
+      "layer thickness H, mm; planes at z0 + (k + 1/2) H")("z-origin", po::value(&z_origin),
+                                                           "z0 (default: the lowest point of the surface)")(
+      "planes", po::value(&planes), "explicit plane heights z1,z2,... instead of --layer-height")(
+      "chord-tol", po::value(&chord_tol)->default_value(0.005), "chord error of the contours, mm")(
+      "strict", po::bool_switch(&strict), "a layer whose contour count differs from ζ(z) is an error (exit 3)")(
+      "cli-format", po::value(&cli_format)->default_value("ascii"), "CLI encoding: ascii or binary")(
+      "cli-units", po::value(&cli_units)->default_value(1.0), "CLI $$UNITS: mm per coordinate unit")(
+      "stamp", po::bool_switch(&stamp), "write the date into the CLI header ($$DATE)")(
+      "report", po::value(&report), "write a JSON report: layers, ζ, critical points, timing")(
+      "threads", po::value(&threads), "threads (default: all cores)");
+  options.add(input_options_description(input));
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  po::variables_map vm;
+  if (!parse_command(args, "mlslice slice INPUT -o OUT.cli [-o OUT.slc -o OUT.svg] [options]",
+                     "Slices the MLS surface of a point cloud into layers with the topology of the surface:\n"
+                     "seeds from the enhanced Reeb graph, contours marched along plane ∩ surface, the count\n"
+                     "of every layer checked against ζ(z). Exit status 3 with --strict if a layer differs.",
+                     options, positional, vm))
+    return 0;
+  if (!(layer_height > 0)) throw InputError("--layer-height: expected a positive thickness in mm");
+  if (!(chord_tol > 0)) throw InputError("--chord-tol: expected a positive length in mm");
+  if (!(cli_units > 0)) throw InputError("--cli-units: expected a positive number of mm per unit");
+  if (cli_format != "ascii" && cli_format != "binary")
+    throw InputError("--cli-format: '" + cli_format + "', expected ascii or binary");
+  for (const std::string& o : outputs) {
+    const std::string ext = std::filesystem::path(o).extension().string();
+    if (ext != ".cli" && ext != ".slc" && ext != ".svg")
+      throw InputError(o + ": unknown layer format '" + ext + "', expected .cli, .slc or .svg");
+  }
+  std::vector<double> explicit_planes;
+  if (!planes.empty()) explicit_planes = parse_planes(planes);
+
+  Timer total, t;
+  PreparedInput in = prepare_input(file, input);
+  StageTimes timing = in.timing;
+  const MorseAnalysis a = analyse_morse(*in.surface, MorseOptions{});
+  timing.insert(timing.end(), a.timing.begin(), a.timing.end());
+  t.lap();
+  for (const auto& f : a.failures) std::cerr << "warning: analysis check failed: " << f << "\n";
+  double zmin = 0, zmax = 0;
+  if (!a.entities.entities.empty()) {
+    zmin = a.entities.entities.front().height;
+    zmax = a.entities.entities.back().height;
+  }
+  const std::vector<double> heights =
+      !explicit_planes.empty() ? explicit_planes
+                               : layer_heights(zmin, zmax, layer_height, vm.count("z-origin") ? z_origin : zmin);
+  SliceOptions so;
+  so.march.chord_tol = chord_tol;
+  so.threads = threads;
+  const std::vector<Layer> layers = slice_layers(*in.surface, a, HeightFunction{}, heights, so);
+  timing.emplace_back("slice", t.lap());
+  std::size_t mismatches = 0, vertices = 0, contours = 0;
+  for (const Layer& l : layers) {
+    mismatches += l.status == LayerStatus::Mismatch;
+    vertices += l.vertices;
+    contours += l.contours.size();
+    if (l.status == LayerStatus::Mismatch)
+      for (const auto& w : l.warnings) std::cerr << "warning: " << w << "\n";
+  }
+  if (strict && (mismatches > 0 || !a.failures.empty())) {
+    std::cerr << "error: " << file << ": " << mismatches << " layer(s) differ from ζ(z) and " << a.failures.size()
+              << " analysis check(s) failed (--strict), no layer file written\n";
+    return 3;
+  }
+  CliOptions co;
+  co.binary = cli_format == "binary";
+  co.units = cli_units;
+  co.stamp = stamp;
+  for (const std::string& o : outputs) {
+    const std::string ext = std::filesystem::path(o).extension().string();
+    if (ext == ".cli")
+      write_cli(o, layers, co);
+    else if (ext == ".slc")
+      write_slc(o, layers, explicit_planes.empty() ? layer_height : 0.0);
+    else
+      write_svg(o, layers);
+  }
+  timing.emplace_back("write", t.lap());
+  timing.emplace_back("total", total.seconds());
+  if (!report.empty()) write_report(report, in, a, layers, timing, chord_tol);
+  std::cout << file << ": " << layers.size() << " layers, " << contours << " contours, " << vertices << " vertices, "
+            << mismatches << " layer(s) differing from ζ(z); genus " << a.genus << "\n";
+  return 0;
+}
+
+}  // namespace mlslice
