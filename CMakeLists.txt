@@ -10,6 +10,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(MLSLICE_BUILD_TESTS "Build the Catch2 tests" ON)
+option(MLSLICE_BUILD_BENCH "Build bench/ (CGAL Poisson comparison; slow to compile)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -22,6 +23,10 @@ add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(toolpath)
 add_subdirectory(apps)
+
+if(MLSLICE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(MLSLICE_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,5 @@
+# Benchmarks that are not part of the product build (they compile heavy CGAL headers).
+find_package(CGAL REQUIRED)
+add_executable(mlslice_bench_poisson poisson_vs_mlslice.cpp)
+target_link_libraries(mlslice_bench_poisson PRIVATE mlslice_core mlslice_io CGAL::CGAL TBB::tbb)
+target_compile_definitions(mlslice_bench_poisson PRIVATE CGAL_LINKED_WITH_TBB)
