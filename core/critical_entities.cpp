@@ -55,11 +55,16 @@ struct Analysed {
 };
 
 // Two analysed clusters border the same contour (below or above).
-bool share_contour(const Analysed& a, const Analysed& b, double h) {
-  auto same = [h](const std::vector<Contour>& x, const std::vector<Contour>& y) {
+// The two sets of contours may lie in planes at different heights (each region picks its
+// own δ): a point of one is moved along d onto the other's plane before the distance test.
+bool share_contour(const Analysed& a, const Analysed& b, const HeightFunction& f, double h) {
+  auto same = [&](const std::vector<Contour>& x, const std::vector<Contour>& y) {
     for (const Contour& cx : x)
-      for (const Contour& cy : y)
-        if (!cx.points.empty() && distance_to_contour(cy, cx.points.front()) < 0.5 * h) return true;
+      for (const Contour& cy : y) {
+        if (cx.points.empty() || cy.points.empty()) continue;
+        const Eigen::Vector3d p = cx.points.front() + (f(cy.points.front()) - f(cx.points.front())) * f.d;
+        if (distance_to_contour(cy, p) < 0.5 * h) return true;
+      }
     return false;
   };
   return same(a.below, b.below) || same(a.above, b.above);
@@ -321,7 +326,7 @@ EntityResult build_critical_entities(const MlsSurface& surface, const HeightFunc
         if (b == a || clusters[b].empty() || clusters[a].empty()) continue;
         if (std::abs(analysed[a].entity.height - analysed[b].entity.height) > persistence) continue;
         if (!analysed[b].region) analysed[b] = analyse_cluster(surface, f, points, clusters[b], o, true);
-        if (!share_contour(analysed[a], analysed[b], h)) continue;
+        if (!share_contour(analysed[a], analysed[b], f, h)) continue;
         clusters[a].insert(clusters[a].end(), clusters[b].begin(), clusters[b].end());
         clusters[b].clear();
         analysed[a] = analyse_cluster(surface, f, points, clusters[a], o, true);
