@@ -105,15 +105,9 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
   j.field("unique_points", a.entities.unique_points);
   j.end_object();
   j.field("integral_lines", a.morse_smale.lines_traced);
-  j.key("checks_failed").begin_array();
-  for (const auto& s : a.failures) j.value(s);
-  j.end_array();
-  j.key("warnings").begin_array();
-  for (const auto& s : a.warnings) j.value(s);
-  j.end_array();
-  j.key("timing_s").begin_object();
-  for (const auto& [stage, s] : timing) j.field(stage, s);
-  j.end_object();
+  j.field("checks_failed", a.failures);
+  j.field("warnings", a.warnings);
+  j.field("timing_s", timing);
   j.end_object();
   file.commit();
 }

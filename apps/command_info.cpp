@@ -99,10 +99,9 @@ void print_json(const PreparedInput& in, const ProbeReport& probe, double total)
   j.field("max_move_h", probe.max_move);
   j.field("max_residual", probe.max_residual);
   j.end_object();
-  j.key("timing_s").begin_object();
-  for (const auto& [stage, s] : in.timing) j.field(stage, s);
-  j.field("total", total);
-  j.end_object();
+  StageTimes timing = in.timing;
+  timing.emplace_back("total", total);
+  j.field("timing_s", timing);
   j.end_object();
 }
 

@@ -63,21 +63,13 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
     j.begin_object();
     j.field("z", l.z).field("z_sliced", l.z_sliced).field("contours", l.contours.size()).field("zeta", l.zeta);
     j.field("vertices", l.vertices).field("status", to_string(l.status));
-    if (!l.warnings.empty()) {
-      j.key("warnings").begin_array();
-      for (const auto& w : l.warnings) j.value(w);
-      j.end_array();
-    }
+    if (!l.warnings.empty()) j.field("warnings", l.warnings);
     j.end_object();
   }
   j.end_array();
   j.field("mismatched_layers", mismatches);
-  j.key("analysis_checks_failed").begin_array();
-  for (const auto& s : a.failures) j.value(s);
-  j.end_array();
-  j.key("timing_s").begin_object();
-  for (const auto& [stage, s] : timing) j.field(stage, s);
-  j.end_object();
+  j.field("analysis_checks_failed", a.failures);
+  j.field("timing_s", timing);
   j.end_object();
   file.commit();
 }

@@ -7,6 +7,7 @@ add_library(mlslice_io
   atomic_file.cpp
   cgal_kd_tree_index.cpp
   json_writer.cpp
+  number_text.cpp
   ply_header.cpp
   point_cloud_normals.cpp
   point_format.cpp

@@ -4,14 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/number_text.hpp"
+
 namespace mlslice {
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string json_number(double v) { return std::isfinite(v) ? shortest(v) : "null"; }
 
 JsonWriter::JsonWriter(std::ostream& out, bool pretty) : out_(out), pretty_(pretty) {}
 
@@ -127,6 +124,18 @@ JsonWriter& JsonWriter::value(bool b) {
   before_value();
   out_ << (b ? "true" : "false");
   return *this;
+}
+
+JsonWriter& JsonWriter::value(const std::vector<std::string>& strings) {
+  begin_array();
+  for (const std::string& s : strings) value(s);
+  return end_array();
+}
+
+JsonWriter& JsonWriter::value(const std::vector<std::pair<std::string, double>>& named) {
+  begin_object();
+  for (const auto& [k, v] : named) field(k, v);
+  return end_object();
 }
 
 JsonWriter& JsonWriter::null() {

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mlslice {
@@ -24,7 +25,9 @@ class JsonWriter {
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(std::size_t v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(bool b);
-  JsonWriter& value(const Eigen::Vector3d& v);  // [x, y, z]
+  JsonWriter& value(const Eigen::Vector3d& v);                                  // [x, y, z]
+  JsonWriter& value(const std::vector<std::string>& strings);                   // an array
+  JsonWriter& value(const std::vector<std::pair<std::string, double>>& named);  // an object
   JsonWriter& null();
 
   template <class T>

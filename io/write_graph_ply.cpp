@@ -1,18 +1,9 @@
 #include "io/write_graph_ply.hpp"
 
-#include <charconv>
-
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 
 namespace mlslice {
-
-namespace {
-void put(std::ostream& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.write(buf, r.ptr - buf);
-}
-}  // namespace
 
 void write_graph_ply(const std::string& path, const std::vector<GraphPlyVertex>& vertices,
                      const std::vector<std::pair<int, int>>& edges) {
@@ -24,7 +15,8 @@ void write_graph_ply(const std::string& path, const std::vector<GraphPlyVertex>&
          "property uchar red\nproperty uchar green\nproperty uchar blue\n"
       << "element edge " << edges.size() << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
   for (const GraphPlyVertex& v : vertices) {
-    put(out, v.position.x()), out << ' ', put(out, v.position.y()), out << ' ', put(out, v.position.z());
+    write_shortest(out, v.position.x()), out << ' ', write_shortest(out, v.position.y()), out << ' ',
+        write_shortest(out, v.position.z());
     out << ' ' << int(v.r) << ' ' << int(v.g) << ' ' << int(v.b) << '\n';
   }
   for (const auto& [a, b] : edges) out << a << ' ' << b << '\n';

@@ -1,28 +1,23 @@
 #include "io/write_point_cloud.hpp"
 
-#include <charconv>
 #include <cstring>
 
 #include "core/input_error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 
 namespace mlslice {
 
 namespace {
 
-void put_number(std::ostream& out, double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.write(buf, res.ptr - buf);
-}
-
 void write_text_rows(std::ostream& out, const PointCloud& cloud, bool normals) {
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const auto& p = cloud.points[i];
-    put_number(out, p.x()), out << ' ', put_number(out, p.y()), out << ' ', put_number(out, p.z());
+    write_shortest(out, p.x()), out << ' ', write_shortest(out, p.y()), out << ' ', write_shortest(out, p.z());
     if (normals) {
       const auto& n = cloud.normals[i];
-      out << ' ', put_number(out, n.x()), out << ' ', put_number(out, n.y()), out << ' ', put_number(out, n.z());
+      out << ' ', write_shortest(out, n.x()), out << ' ', write_shortest(out, n.y()), out << ' ',
+          write_shortest(out, n.z());
     }
     out << '\n';
   }

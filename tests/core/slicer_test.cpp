@@ -5,31 +5,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/exact_slices.hpp"
 #include "support/fixtures.hpp"
 
 using namespace mlslice;
 
 namespace {
-
-int exact_count(ShapeKind kind, double z) {
-  const double a = std::abs(z);
-  switch (kind) {
-    case ShapeKind::Sphere:
-      return a < 10 ? 1 : 0;
-    case ShapeKind::TorusFlat:
-      return a < 4 ? 2 : 0;
-    case ShapeKind::TorusStanding:
-      return a < 6 ? 2 : a < 14 ? 1 : 0;
-    case ShapeKind::DoubleTorus:
-      return a > 22.5 ? 0 : (a > 7 && a < 13) ? 2 : 1;
-    case ShapeKind::Box:
-      return a < 6 ? 1 : 0;
-    case ShapeKind::BoxWithHole:
-      return a < 6 ? 2 : 0;
-    default:
-      return -1;
-  }
-}
 
 bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                     const Eigen::Vector2d& d) {
@@ -82,7 +63,7 @@ TEST_CASE("smooth shapes: every layer has the exact number of contours, ζ(z) ag
     // The exact slice, away from the critical heights (the MLS moves them by ~κ h²).
     bool near_critical = false;
     for (const CriticalPoint& e : a.entities.entities) near_critical |= std::abs(e.height - l.z) < 0.3;
-    if (!near_critical) CHECK(static_cast<int>(l.contours.size()) == exact_count(kind, l.z));
+    if (!near_critical) CHECK(static_cast<int>(l.contours.size()) == test::exact_contours(kind, l.z));
     for (const SliceContour& c : l.contours) {
       CHECK(c.outer == (c.area > 0));  // outer counter-clockwise, holes clockwise
       // Chord tolerance plus the MLS bias, about κ h² (mls-surface.md). A plane through a
