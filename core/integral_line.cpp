@@ -36,15 +36,20 @@ IntegralLine trace_integral_line(const MlsSurface& surface, const HeightFunction
   if (p0.status != ProjectionStatus::Converged) return line;
   Eigen::Vector3d y = p0.point;
   line.points.push_back(y);
-  double step = 0.25 * h, length = 0;
+  double step = 0.25 * h, length = 0, steepest = 0;
   const double min_step = 1e-2 * h;
   // Bounded work on any input: a line that has not ended after this many RKF45 attempts
   // (accepted or rejected) is reported as too long.
   for (int attempts = 0; length < max_length && attempts < o.max_attempts; ++attempts) {
     const Eigen::Vector3d k1 = field(y);
     if (failed) return line;
-    // Near the start (next to the saddle or extremum it leaves) the slope is small too.
-    if (slope < o.stop_slope && length > 2.0 * h) {
+    // Near the start (next to the saddle or extremum it leaves) the slope is small too, but
+    // rising; at the end it falls. So the line ends where the slope is small and has fallen
+    // below half the steepest slope seen (a fixed length from the start is not enough: next
+    // to a saddle with a small eigenvalue μ the slope stays below stop_slope for
+    // stop_slope / |μ|, 0.37 mm = 3 h on the 1M-point trefoil).
+    steepest = std::max(steepest, slope);
+    if (slope < o.stop_slope && slope < 0.5 * steepest && length > 2.0 * h) {
       line.end = LineEnd::Flat;
       return line;
     }

@@ -1,6 +1,7 @@
 #include "core/reeb_graph.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <functional>
 #include <numeric>
 #include <sstream>
@@ -31,13 +32,18 @@ double distance_to_entity(const CriticalPoint& e, const Eigen::Vector3d& p) {
 // Reeb graph as well.
 int attach(const std::vector<CriticalPoint>& entities, const Eigen::Vector3d& end, bool ascending, int from, double h) {
   int best = -1;
-  double best_d = 4.0 * h;
+  double best_d = std::numeric_limits<double>::infinity();
   const double from_height = entities[static_cast<std::size_t>(from)].height;
   for (const CriticalPoint& e : entities) {
     if (e.id == from) continue;
     if (ascending ? e.height <= from_height : e.height >= from_height) continue;
     const double d = distance_to_entity(e, end);
-    if (d < best_d) {
+    // A line stops where the slope falls below stop_slope, about stop_slope / μ from an
+    // extremum whose smaller restricted eigenvalue is μ: on a dense scan (small h) of a
+    // gently curved part that is more than 4 h (measured on the 1M-point trefoil).
+    const double mu = std::max(e.eigenvalues.cwiseAbs().minCoeff(), 1e-3);
+    const double reach = 4.0 * h + (e.degenerate ? 0.0 : 1.5 * IntegralLineOptions{}.stop_slope / mu);
+    if (d < reach && d < best_d) {
       best_d = d;
       best = e.id;
     }
