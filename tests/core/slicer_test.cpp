@@ -133,3 +133,26 @@ TEST_CASE("slicing gives the same contours for any thread count", "[slice]") {
       REQUIRE(l1[k].contours[c].points == l2[k].contours[c].points);
   }
 }
+
+TEST_CASE("the trefoil tube of the paper's Figure 8: a slice through no critical point and one through a saddle",
+          "[slice]") {
+  const auto s = test::sampled_surface(ShapeKind::TrefoilTube, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  const CriticalPoint* saddle = nullptr;
+  for (const CriticalPoint& e : a.entities.entities)
+    if (e.type == CriticalType::TopSaddle) saddle = &e;
+  REQUIRE(saddle != nullptr);
+  SliceOptions o;
+  o.march.chord_tol = 0.01;
+  const auto layers = slice_layers(*s.surface, a, HeightFunction{}, {0.0, saddle->height}, o);
+  // z = 0: no critical point; the exact slice has 6 contours (the paper's six seeds).
+  CHECK(test::exact_contours(ShapeKind::TrefoilTube, 0.0) == 6);
+  CHECK(layers[0].contours.size() == 6);
+  CHECK(layers[0].zeta == 6);
+  // Exactly through a top saddle: sliced just above it, where its two contours have merged.
+  CHECK(layers[1].z_sliced > saddle->height);
+  CHECK(static_cast<int>(layers[1].contours.size()) == layers[1].zeta);
+  CHECK(static_cast<int>(layers[1].contours.size()) ==
+        test::exact_contours(ShapeKind::TrefoilTube, saddle->height + 0.3));
+}
