@@ -19,11 +19,11 @@ while getopts "n:s:f:z:" opt; do
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-genus_of() { case $1 in sphere|box) echo 0 ;; double-torus) echo 2 ;; *) echo 1 ;; esac; }
+genus_of() { case $1 in sphere|box|monkey-saddle) echo 0 ;; double-torus) echo 2 ;; *) echo 1 ;; esac; }
 printf "%-15s %-7s" shape noise
 for f in $factors; do printf " %-16s" "h=$f"; done
 echo
-for shape in sphere torus-flat torus-standing torus-tilted double-torus trefoil box box-hole; do
+for shape in sphere torus-flat torus-standing torus-tilted double-torus trefoil box box-hole monkey-saddle; do
   size=$($B sample --list | awk -v s="$shape" '$1 == s { m = $5; if ($7 > m) m = $7; if ($9 > m) m = $9; print m }')
   for z in $levels; do
     sigma=$(python3 -c "print($z * $size)")

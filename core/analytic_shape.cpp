@@ -373,6 +373,99 @@ class BoxWithHole final : public PiecewiseShape {
   double R_ = 6.0;
 };
 
+// A star-shaped surface p = r(u) u over the unit sphere. With r(u) = R (2 - u_z + c q(u)),
+// q = u_x³ - 3 u_x u_y², the height near the north pole is R (1 - ρ⁴/4 + c ρ³ cos 3φ) to
+// leading order: the quadratic terms cancel and the cubic one makes a monkey saddle
+// (multiplicity 2, three wedges up and three down) — the paper's Figure 13(a) situation.
+class MonkeySaddleShape final : public AnalyticShape {
+ public:
+  MonkeySaddleShape() {
+    Random rng(12345);
+    max_ratio_ = 0;
+    double sum = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      const Vector3d u = random_direction(rng);
+      const double e = element(u);
+      max_ratio_ = std::max(max_ratio_, e);
+      sum += e;
+    }
+    area_ = 4 * kPi * sum / n;
+    max_ratio_ *= 1.05;
+    // Bounds from a dense (θ, φ) grid, padded by more than the grid can miss (spacing
+    // 0.3° on a surface of radius at most 3 R: under 0.05 mm of curvature sag).
+    bounds_.min = bounds_.max = point(Vector3d(0, 0, 1));
+    for (int i = 0; i <= 600; ++i) {
+      const double theta = kPi * i / 600;
+      for (int j = 0; j < 1200; ++j) {
+        const double phi = 2 * kPi * j / 1200;
+        const Vector3d q =
+            point(Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)));
+        bounds_.min = bounds_.min.cwiseMin(q);
+        bounds_.max = bounds_.max.cwiseMax(q);
+      }
+    }
+    bounds_.min.array() -= 0.05;
+    bounds_.max.array() += 0.05;
+  }
+  ShapeKind kind() const override { return ShapeKind::MonkeySaddle; }
+  int genus() const override { return 0; }
+  double area() const override { return area_; }
+  BoundingBox bounds() const override { return bounds_; }
+  // First-order distance |F| / |∇F| with F(p) = |p| - r(p / |p|): exact on the surface,
+  // accurate to second order near it (all the tests use).
+  double distance(const Vector3d& p) const override {
+    const Vector3d g = gradient(p);
+    return std::abs(implicit(p)) / g.norm();
+  }
+  void sample_one(Random& rng, Vector3d& p, Vector3d& n) const override {
+    Vector3d u;
+    do u = random_direction(rng);
+    while (rng.uniform() * max_ratio_ > element(u));
+    p = point(u);
+    n = gradient(p).normalized();
+    if (n.dot(u) < 0) n = -n;
+  }
+
+ private:
+  static Vector3d random_direction(Random& rng) {
+    Vector3d u;
+    do u = Vector3d(rng.normal(), rng.normal(), rng.normal());
+    while (u.norm() < 1e-9);
+    return u.normalized();
+  }
+  double radius(const Vector3d& u) const {
+    return R_ * (2 - u.z() + c_ * (u.x() * u.x() * u.x() - 3 * u.x() * u.y() * u.y()));
+  }
+  Vector3d point(const Vector3d& u) const { return radius(u) * u; }
+  double implicit(const Vector3d& p) const { return p.norm() - radius(p.normalized()); }
+  // ∇F by central differences of the closed-form F (error ~1e-10: exact for our use).
+  Vector3d gradient(const Vector3d& p) const {
+    const double e = 1e-6 * std::max(1.0, p.norm());
+    Vector3d g;
+    for (int k = 0; k < 3; ++k) {
+      Vector3d a = p, b = p;
+      a[k] += e;
+      b[k] -= e;
+      g[k] = (implicit(a) - implicit(b)) / (2 * e);
+    }
+    return g;
+  }
+  // Area of the surface per unit solid angle at u: |∂p/∂a × ∂p/∂b| for unit tangents a, b.
+  double element(const Vector3d& u) const {
+    const Vector3d x = std::abs(u.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+    const Vector3d a = (x - x.dot(u) * u).normalized(), b = u.cross(a);
+    const double e = 1e-5;
+    const Vector3d pa = (point((u + e * a).normalized()) - point((u - e * a).normalized())) / (2 * e);
+    const Vector3d pb = (point((u + e * b).normalized()) - point((u - e * b).normalized())) / (2 * e);
+    return pa.cross(pb).norm();
+  }
+
+  double R_ = 10.0, c_ = 0.9;
+  double area_ = 0, max_ratio_ = 0;
+  BoundingBox bounds_;
+};
+
 Eigen::Matrix3d rotation_xy(double about_x, double about_y) {
   return (Eigen::AngleAxisd(about_y, Vector3d::UnitY()) * Eigen::AngleAxisd(about_x, Vector3d::UnitX())).matrix();
 }
@@ -380,8 +473,9 @@ Eigen::Matrix3d rotation_xy(double about_x, double about_y) {
 }  // namespace
 
 std::vector<ShapeKind> all_shape_kinds() {
-  return {ShapeKind::Sphere,      ShapeKind::TorusFlat,   ShapeKind::TorusStanding, ShapeKind::TorusTilted,
-          ShapeKind::DoubleTorus, ShapeKind::TrefoilTube, ShapeKind::Box,           ShapeKind::BoxWithHole};
+  return {ShapeKind::Sphere,      ShapeKind::TorusFlat,   ShapeKind::TorusStanding,
+          ShapeKind::TorusTilted, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube,
+          ShapeKind::Box,         ShapeKind::BoxWithHole, ShapeKind::MonkeySaddle};
 }
 
 std::string shape_name(ShapeKind kind) {
@@ -402,6 +496,8 @@ std::string shape_name(ShapeKind kind) {
       return "box";
     case ShapeKind::BoxWithHole:
       return "box-hole";
+    case ShapeKind::MonkeySaddle:
+      return "monkey-saddle";
   }
   return "unknown";
 }
@@ -430,6 +526,8 @@ std::unique_ptr<AnalyticShape> make_shape(ShapeKind kind) {
       return std::make_unique<Box>();
     case ShapeKind::BoxWithHole:
       return std::make_unique<BoxWithHole>();
+    case ShapeKind::MonkeySaddle:
+      return std::make_unique<MonkeySaddleShape>();
   }
   return nullptr;
 }

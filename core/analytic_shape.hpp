@@ -21,6 +21,8 @@ enum class ShapeKind {
   TrefoilTube,    // tube of radius 3 around the trefoil, scale 10
   Box,            // 20 x 16 x 12, sharp edges, flat top and bottom
   BoxWithHole,    // 30 x 24 x 12 with a vertical through hole of radius 6 (genus 1)
+  MonkeySaddle,   // star-shaped, r(u) = 10 (2 - u_z + 0.9 (u_x³ - 3 u_x u_y²)): a monkey saddle
+                  // at the north pole (z = 10), three maxima around it, one minimum
 };
 
 std::vector<ShapeKind> all_shape_kinds();

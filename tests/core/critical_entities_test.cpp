@@ -101,3 +101,21 @@ TEST_CASE("degenerate regions: flat torus circles, box faces, annular faces", "[
   // The boundary contours of a region are the ones that end at it.
   CHECK(e[1].boundary.size() == static_cast<std::size_t>(-want.delta_top));
 }
+
+TEST_CASE("a monkey saddle: one degenerate saddle of multiplicity 2 between three maxima", "[critical][degenerate]") {
+  // The paper's Figure 13(a): three wedges up, three down; going up, one contour becomes
+  // three (Δ = +2) and the Euler contribution is -2.
+  const Found f = analyse(ShapeKind::MonkeySaddle);
+  const auto& e = f.entities.entities;
+  REQUIRE(e.size() == 5);
+  CHECK(e[0].type == CriticalType::Min);
+  CHECK(e[1].degenerate);
+  CHECK(e[1].type == CriticalType::BottomSaddle);
+  CHECK(e[1].contours_below == 1);
+  CHECK(e[1].contours_above == 3);
+  CHECK(e[1].delta_contours == 2);
+  CHECK(e[1].euler == -2);
+  CHECK(e[1].position.z() == Approx(10.0).margin(0.05));
+  for (int k = 2; k < 5; ++k) CHECK(e[static_cast<std::size_t>(k)].type == CriticalType::Max);
+  CHECK(chi(f.entities) == 2);
+}

@@ -36,7 +36,7 @@ TEST_CASE("Morse analysis of the clean shapes passes every check", "[reeb]") {
   for (const GraphArc& arc : a.reeb.arcs)
     for (std::size_t i = 1; i + 1 < arc.polyline.size(); ++i) REQUIRE(s.shape->distance(arc.polyline[i]) < s.h);
   // ζ(z) against the exact slice.
-  if (kind != ShapeKind::TorusTilted) {
+  if (exact_contours(kind, 0.0) >= 0) {  // no closed form for the tilted torus and the monkey saddle
     const BoundingBox b = s.shape->bounds();
     for (double z = b.min.z() + 0.05; z < b.max.z(); z += 0.37) {
       bool near_critical = false;
