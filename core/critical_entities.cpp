@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -120,10 +121,29 @@ Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, con
   // 2 h, closed at 4 h). A side whose contours do not all close is tried again further
   // away, up to 4 δ.
   int open_below = 0, open_above = 0;
+  // The planes must not pass the next critical point above or below (a monkey saddle whose
+  // three maxima are 1.3 mm higher, with h = 1.8 mm on a noisy scan): δ on each side is at
+  // most half the gap to the nearest other critical point on that side.
+  double gap_above = std::numeric_limits<double>::infinity(), gap_below = gap_above;
+  {
+    std::vector<char> member(points.size(), 0);
+    for (std::size_t m : members) member[m] = 1;
+    // Points within the persistence threshold in height are other pieces of the same
+    // level (fragments of a circle of extrema, merged later), not the next event.
+    const double persistence = o.persistence > 0 ? o.persistence : 0.5 * h;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (member[k]) continue;
+      if (points[k].height > zmax + persistence) gap_above = std::min(gap_above, points[k].height - z0);
+      if (points[k].height < zmin - persistence) gap_below = std::min(gap_below, z0 - points[k].height);
+    }
+  }
   double below_at = z0 - delta, above_at = z0 + delta;
   auto side = [&](double sign, int& open, double& at) {
     std::vector<Contour> cs;
-    for (double d = delta; d <= 4.0 * delta * 1.0001; d *= 2.0) {
+    const double cap = 0.5 * (sign > 0 ? gap_above : gap_below);
+    const double first = std::min(delta, std::max(cap, 1.2 * (zmax - zmin) + 0.02 * h));
+    const double last = std::min(4.0 * delta, std::max(cap, first));
+    for (double d = first; d <= last * 1.0001; d *= 2.0) {
       at = z0 + sign * d;
       cs = contours_near(surface, SlicePlane{f, at}, probe, 2.5 * h + d, o.march, open);
       if (open == 0) break;

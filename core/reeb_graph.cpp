@@ -1,8 +1,8 @@
 #include "core/reeb_graph.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <sstream>
 

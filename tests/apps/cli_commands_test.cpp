@@ -141,15 +141,18 @@ TEST_CASE("info raises h to 3 x spacing on a noisy scan", "[cli]") {
   CHECK(b.out.find("(3 x spacing: noisy)") != std::string::npos);
 }
 
-TEST_CASE("analyze keeps the topology of scans with noise of 1 % of their size", "[cli][analyze][noise]") {
+TEST_CASE("analyze keeps the topology of every fixture with noise of 1 % of its size", "[cli][analyze][noise]") {
   // The automatic h sees the noise and uses 3 x spacing (docs/mls-surface.md).
   struct Case {
     const char* shape;
     double sigma;  // 1 % of the largest extent
     const char* summary;
   };
-  const Case c = GENERATE(Case{"double-torus", 0.45, "χ = -2, genus 2"}, Case{"trefoil", 0.61, "χ = 0, genus 1"},
-                          Case{"box-hole", 0.30, "χ = 0, genus 1"});
+  const Case c = GENERATE(Case{"sphere", 0.20, "χ = 2, genus 0"}, Case{"torus-flat", 0.28, "χ = 0, genus 1"},
+                          Case{"torus-standing", 0.28, "χ = 0, genus 1"}, Case{"torus-tilted", 0.27, "χ = 0, genus 1"},
+                          Case{"double-torus", 0.45, "χ = -2, genus 2"}, Case{"trefoil", 0.61, "χ = 0, genus 1"},
+                          Case{"box", 0.20, "χ = 2, genus 0"}, Case{"box-hole", 0.30, "χ = 0, genus 1"},
+                          Case{"monkey-saddle", 0.27, "χ = 2, genus 0"});  // the monkey saddle at 0.5 %
   CAPTURE(c.shape);
   test::TempDir d;
   REQUIRE(run_mlslice({"sample", c.shape, "-n", "20000", "--noise", std::to_string(c.sigma), "-o", d.file("c.ply")})
