@@ -153,8 +153,35 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       layer.status = LayerStatus::Recovered;
       w << "; recovered with seeds from the samples";
     } else {
-      layer.status = LayerStatus::Mismatch;
-      w << "; " << again.size() << " with seeds from every sample near the plane";
+      // Last resort: a plane a little higher or lower (0.1 h, 0.25 h) that passes no
+      // critical height, where marching closes (next to a sharp vertical edge the MLS zero
+      // set can break at one height and not at the next). Its contours are moved onto this
+      // plane; on a vertical wall they are the same, elsewhere they are off by the wall's
+      // slope times the offset, which the report names.
+      bool found = false;
+      for (double off : {0.1, -0.1, 0.25, -0.25}) {
+        const double zo = zs + off * h;
+        bool crosses = false;
+        for (const CriticalPoint& e : ents) crosses |= (e.height - zs) * (e.height - zo) <= 0;
+        if (crosses) continue;
+        std::vector<Eigen::Vector3d> shifted;
+        for (const Eigen::Vector3d& p : more) shifted.push_back(p + off * h * f.d);
+        int open2 = 0;
+        std::vector<Contour> near_plane = march_from_seeds(surface, SlicePlane{f, zo}, shifted, march, open2);
+        if (static_cast<int>(near_plane.size()) != layer.zeta) continue;
+        for (Contour& c : near_plane)
+          for (Eigen::Vector3d& p : c.points) p -= off * h * f.d;
+        again = std::move(near_plane);
+        open = open2;
+        layer.status = LayerStatus::Recovered;
+        w << "; recovered from the plane " << off << " h away";
+        found = true;
+        break;
+      }
+      if (!found) {
+        layer.status = LayerStatus::Mismatch;
+        w << "; " << again.size() << " with seeds from every sample near the plane";
+      }
     }
     layer.warnings.push_back(w.str());
     contours = std::move(again);

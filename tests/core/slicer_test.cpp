@@ -103,7 +103,7 @@ TEST_CASE("sharp-edged shapes: a layer whose count differs from ζ(z) is never s
       for (const auto& p : c.points) REQUIRE(s.shape->distance(Eigen::Vector3d(p.x(), p.y(), l.z_sliced)) < 0.02 + s.h);
     }
   }
-  CHECK(mismatches <= layers.size() / 10);  // measured: 3 of 48 (box), 1 of 48 (box with hole)
+  CHECK(mismatches <= layers.size() / 10);  // measured: 1 of 53 (box), 0 of 53 (box with hole)
 }
 
 TEST_CASE("layer heights sit at the middle of each layer", "[slice]") {
