@@ -10,6 +10,7 @@
 #include "apps/timer.hpp"
 #include "core/analytic_shape.hpp"
 #include "core/mls_surface.hpp"
+#include "core/parallel_for.hpp"
 #include "core/spatial_sort.hpp"
 #include "core/uniform_grid_index.hpp"
 #include "io/cgal_kd_tree_index.hpp"
@@ -21,13 +22,11 @@ namespace po = boost::program_options;
 
 namespace {
 
-// Runs body(begin, end) over [0, n) split into `threads` contiguous chunks.
+// Runs body(t, begin, end) for each thread t over its contiguous chunk of [0, n), on
+// core's parallel_for (one index per thread).
 template <class Body>
 void parallel_chunks(std::size_t n, unsigned threads, Body body) {
-  if (threads <= 1) return body(std::size_t{0}, n);
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back([=] { body(n * t / threads, n * (t + 1) / threads); });
-  for (auto& th : pool) th.join();
+  parallel_for(threads, threads, [&](std::size_t t) { body(t, n * t / threads, n * (t + 1) / threads); });
 }
 
 struct Rates {
@@ -45,14 +44,14 @@ Rates measure_once(const SpatialIndex& index, const MlsSurface& surface, const s
   const double cutoff = surface.kernel().cutoff();
   std::vector<double> partial(threads, 0.0);
   Timer t;
-  parallel_chunks(q.size(), threads, [&](std::size_t b, std::size_t e) {
+  parallel_chunks(q.size(), threads, [&](std::size_t th, std::size_t b, std::size_t e) {
     std::vector<std::uint32_t> buf;
     std::size_t total = 0;
     for (std::size_t i = b; i < e; ++i) {
       index.radius_search(q[i], cutoff, buf);
       total += buf.size();
     }
-    partial[b * threads / std::max<std::size_t>(q.size(), 1)] = static_cast<double>(total);
+    partial[th] = static_cast<double>(total);
   });
   r.search_us = t.lap() * 1e6 / static_cast<double>(q.size()) * threads;
   for (double p : partial) r.neighbours += p;
@@ -60,13 +59,13 @@ Rates measure_once(const SpatialIndex& index, const MlsSurface& surface, const s
   for (MlsOrder order : {MlsOrder::Gradient, MlsOrder::Hessian}) {
     std::vector<double> sums(threads, 0.0);
     t.lap();
-    parallel_chunks(q.size(), threads, [&](std::size_t b, std::size_t e) {
+    parallel_chunks(q.size(), threads, [&](std::size_t th, std::size_t b, std::size_t e) {
       double s = 0;
       for (std::size_t i = b; i < e; ++i) {
         const MlsSample m = surface.evaluate(q[i], order);
         s += m.g + m.grad.x() + m.hess(0, 0);
       }
-      sums[b * threads / std::max<std::size_t>(q.size(), 1)] = s;
+      sums[th] = s;
     });
     const double us = t.lap() * 1e6 / static_cast<double>(q.size()) * threads;
     (order == MlsOrder::Gradient ? r.grad_us : r.hess_us) = us;

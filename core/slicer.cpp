@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/parallel_for.hpp"
+#include "core/signed_area.hpp"
 
 namespace mlslice {
 
@@ -34,16 +35,6 @@ std::string to_string(LayerStatus status) {
 }
 
 namespace {
-
-double signed_area(const std::vector<Eigen::Vector2d>& p) {
-  double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto& u = p[i];
-    const auto& v = p[(i + 1) % p.size()];
-    a += u.x() * v.y() - v.x() * u.y();
-  }
-  return 0.5 * a;
-}
 
 bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
   bool in = false;

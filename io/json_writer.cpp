@@ -138,12 +138,6 @@ JsonWriter& JsonWriter::value(const std::vector<std::pair<std::string, double>>&
   return end_object();
 }
 
-JsonWriter& JsonWriter::null() {
-  before_value();
-  out_ << "null";
-  return *this;
-}
-
 JsonWriter& JsonWriter::value(const Eigen::Vector3d& v) {
   before_value();
   out_ << '[' << json_number(v.x()) << (pretty_ ? ", " : ",") << json_number(v.y()) << (pretty_ ? ", " : ",")

@@ -28,7 +28,6 @@ class JsonWriter {
   JsonWriter& value(const Eigen::Vector3d& v);                                  // [x, y, z]
   JsonWriter& value(const std::vector<std::string>& strings);                   // an array
   JsonWriter& value(const std::vector<std::pair<std::string, double>>& named);  // an object
-  JsonWriter& null();
 
   template <class T>
   JsonWriter& field(const std::string& k, const T& v) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "core/signed_area.hpp"
 
 namespace mlslice {
 
@@ -217,10 +218,7 @@ LayerFile read_slc(const std::string& bytes, const std::string& path) {
         const double x = in.get<float>("x"), y = in.get<float>("y");
         p.points.emplace_back(x * f.units, y * f.units);
       }
-      double area = 0;
-      for (std::size_t k = 0; k + 1 < p.points.size(); ++k)
-        area += p.points[k].x() * p.points[k + 1].y() - p.points[k + 1].x() * p.points[k].y();
-      p.dir = area > 0 ? 1 : 0;
+      p.dir = signed_area(p.points) > 0 ? 1 : 0;
       layer.polylines.push_back(std::move(p));
     }
     f.layers.push_back(std::move(layer));
