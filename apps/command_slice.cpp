@@ -36,7 +36,7 @@ std::vector<double> parse_planes(const std::string& text) {
 }
 
 void write_report(const std::string& path, const PreparedInput& in, const MorseAnalysis& a,
-                  const std::vector<Layer>& layers, const StageTimes& timing, double chord_tol) {
+                  const std::vector<Layer>& layers, const StageTimes& timing, const SliceOptions& so) {
   AtomicFile file(path);
   JsonWriter j(file.stream());
   j.begin_object();
@@ -46,7 +46,7 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
   j.field("h_automatic", in.h_automatic).field("noise_sigma", in.noise_sigma);
   j.field("cutoff", in.surface->kernel().cutoff()).field("normals", in.normals_estimated ? "estimated" : "file");
   j.end_object();
-  j.field("chord_tol", chord_tol);
+  j.field("chord_tol", so.march.chord_tol).field("bias_correction", so.bias_correction);
   j.field("euler_characteristic", a.euler_characteristic).field("genus", a.genus);
   j.key("critical_points").begin_array();
   for (const CriticalPoint& e : a.entities.entities) {
@@ -62,7 +62,7 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
     mismatches += l.status == LayerStatus::Mismatch;
     j.begin_object();
     j.field("z", l.z).field("z_sliced", l.z_sliced).field("contours", l.contours.size()).field("zeta", l.zeta);
-    j.field("vertices", l.vertices).field("status", to_string(l.status));
+    j.field("vertices", l.vertices).field("status", to_string(l.status)).field("bias_shift", l.bias_shift);
     if (!l.warnings.empty()) j.field("warnings", l.warnings);
     j.end_object();
   }
@@ -82,7 +82,7 @@ int run_slice(const Args& args) {
   std::vector<std::string> outputs;
   double layer_height = 0.1, chord_tol = 0.005, cli_units = 1.0;
   double z_origin = 0;
-  bool strict = false, stamp = false;
+  bool strict = false, stamp = false, no_bias_correction = false;
   unsigned threads = 0;
   po::options_description options("Options");
   options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")(
@@ -92,6 +92,8 @@ int run_slice(const Args& args) {
                                                            "z0 (default: the lowest point of the surface)")(
       "planes", po::value(&planes), "explicit plane heights z1,z2,... instead of --layer-height")(
       "chord-tol", po::value(&chord_tol)->default_value(0.005), "chord error of the contours, mm")(
+      "no-bias-correction", po::bool_switch(&no_bias_correction),
+      "keep the MLS zero set: do not move vertices onto the sampled surface (docs/slicing.md)")(
       "strict", po::bool_switch(&strict), "a layer whose contour count differs from ζ(z) is an error (exit 3)")(
       "cli-format", po::value(&cli_format)->default_value("ascii"), "CLI encoding: ascii or binary")(
       "cli-units", po::value(&cli_units)->default_value(1.0), "CLI $$UNITS: mm per coordinate unit")(
@@ -138,6 +140,7 @@ int run_slice(const Args& args) {
                                : layer_heights(zmin, zmax, layer_height, vm.count("z-origin") ? z_origin : zmin);
   SliceOptions so;
   so.march.chord_tol = chord_tol;
+  so.bias_correction = !no_bias_correction;
   so.threads = threads;
   const std::vector<Layer> layers = slice_layers(*in.surface, a, HeightFunction{}, heights, so);
   timing.emplace_back("slice", t.lap());
@@ -169,7 +172,7 @@ int run_slice(const Args& args) {
   }
   timing.emplace_back("write", t.lap());
   timing.emplace_back("total", total.seconds());
-  if (!report.empty()) write_report(report, in, a, layers, timing, chord_tol);
+  if (!report.empty()) write_report(report, in, a, layers, timing, so);
   std::cout << file << ": " << layers.size() << " layers, " << contours << " contours, " << vertices << " vertices, "
             << mismatches << " layer(s) differing from ζ(z); genus " << a.genus << "\n";
   return 0;

@@ -2,6 +2,7 @@
 # the layering test in tests/ fails if anything here includes CGAL, Clipper, io/ or toolpath/.
 add_library(mlslice_core
   analytic_shape.cpp
+  bias_correction.cpp
   contour_march.cpp
   critical_entities.cpp
   critical_points.cpp
@@ -12,6 +13,7 @@ add_library(mlslice_core
   morse_analysis.cpp
   mls_projection.cpp
   noise_estimate.cpp
+  polygon_crossing.cpp
   random.cpp
   reeb_graph.cpp
   slicer.cpp

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/bias_correction.hpp"
 #include "core/parallel_for.hpp"
+#include "core/polygon_crossing.hpp"
 #include "core/signed_area.hpp"
 
 namespace mlslice {
@@ -50,7 +52,8 @@ bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) 
 }  // namespace
 
 Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
-                  const MarchOptions& march) {
+                  const SliceOptions& options) {
+  const MarchOptions& march = options.march;
   Layer layer;
   layer.z = z;
   const double h = surface.h();
@@ -96,8 +99,10 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // Paper, "When slicing plane contains degenerate region": next to a degenerate entity
   // (between it and the plane where its boundary contours were found, the band where the
   // MLS surface rounds a sharp edge and marching may not close) the entity's boundary is
-  // the contour. Those boundary contours replace the marched ones near them.
-  if (static_cast<int>(contours.size()) != layer.zeta) {
+  // the contour. Those boundary contours replace the marched ones near them. Tried after
+  // the sample seeds, because a noisy smooth saddle can be a degenerate entity too, and its
+  // boundary was found up to 4 δ away in height.
+  auto use_region_boundaries = [&](std::vector<Contour>& cs, std::vector<std::string>& notes) {
     for (const CriticalPoint& e : ents) {
       if (!e.degenerate) continue;
       const bool in_above = e.height < zs && zs < e.boundary_above_height;
@@ -114,17 +119,17 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
           if ((e.members[k] - m.points.front()).norm() < 3.0 * h) return true;
         return false;
       };
-      contours.erase(std::remove_if(contours.begin(), contours.end(), near_region), contours.end());
+      cs.erase(std::remove_if(cs.begin(), cs.end(), near_region), cs.end());
       for (std::size_t b = from; b < to && b < e.boundary.size(); ++b) {
         Contour c;
         c.status = ContourStatus::Closed;
         for (const Eigen::Vector3d& p : e.boundary[b]) c.points.push_back(p + (zs - f(p)) * f.d);
-        contours.push_back(std::move(c));
+        cs.push_back(std::move(c));
       }
-      layer.warnings.push_back("z = " + std::to_string(z) + ": next to the degenerate " + to_string(e.type) +
-                               " at z = " + std::to_string(e.height) + ", its boundary is used as the contour");
+      notes.push_back("z = " + std::to_string(z) + ": next to the degenerate " + to_string(e.type) +
+                      " at z = " + std::to_string(e.height) + ", its boundary is used as the contour");
     }
-  }
+  };
   if (static_cast<int>(contours.size()) != layer.zeta) {
     // Recovery: seeds from every sample near the plane, nearest first.
     const PointCloud& cloud = surface.cloud();
@@ -140,9 +145,17 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     std::vector<Contour> again = march_from_seeds(surface, plane, more, march, open);
     std::ostringstream w;
     w << "z = " << z << ": " << contours.size() << " contour(s) from the Reeb graph's seeds, ζ = " << layer.zeta;
+    std::vector<Contour> with_regions = again;
+    std::vector<std::string> notes;
+    use_region_boundaries(with_regions, notes);
     if (static_cast<int>(again.size()) == layer.zeta) {
       layer.status = LayerStatus::Recovered;
       w << "; recovered with seeds from the samples";
+    } else if (!notes.empty() && static_cast<int>(with_regions.size()) == layer.zeta) {
+      layer.status = LayerStatus::Recovered;
+      again = std::move(with_regions);
+      for (std::string& n : notes) layer.warnings.push_back(std::move(n));
+      w << "; recovered with the degenerate entities' boundaries";
     } else {
       // Last resort: a plane a little higher or lower (0.1 h, 0.25 h) that passes no
       // critical height, where marching closes (next to a sharp vertical edge the MLS zero
@@ -180,9 +193,35 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   }
   Eigen::Vector3d u, v;
   f.frame(u, v);
-  for (const Contour& c : contours) {
+  auto in_plane = [&](const std::vector<Contour>& cs) {
+    std::vector<std::vector<Eigen::Vector2d>> out;
+    for (const Contour& c : cs) {
+      out.emplace_back();
+      for (const auto& p : c.points) out.back().emplace_back(p.dot(u), p.dot(v));
+    }
+    return out;
+  };
+  std::vector<std::vector<Eigen::Vector2d>> flat = in_plane(contours);
+  if (options.bias_correction) {
+    // Departure from the paper: the MLS zero set lies about κ h²/2 inside curved parts of
+    // the sampled surface; the vertices are moved onto it (core/bias_correction.hpp). Where
+    // that would make contours cross (two sheets closer than the shift, next to a saddle),
+    // the layer keeps the zero set of g.
+    std::vector<Contour> moved = contours;
+    const BiasCorrectionStats st = correct_bias(surface, plane, moved);
+    std::vector<std::vector<Eigen::Vector2d>> moved_flat = in_plane(moved);
+    if (!polygons_cross(moved_flat) || polygons_cross(flat)) {
+      flat = std::move(moved_flat);
+      layer.bias_shift = st.max_shift;
+    } else {
+      std::ostringstream w;
+      w << "z = " << z << ": the MLS-bias correction would make contours cross; the layer keeps the MLS zero set";
+      layer.warnings.push_back(w.str());
+    }
+  }
+  for (auto& points : flat) {
     SliceContour s;
-    for (const auto& p : c.points) s.points.emplace_back(p.dot(u), p.dot(v));
+    s.points = std::move(points);
     s.area = signed_area(s.points);
     layer.vertices += s.points.size();
     layer.contours.push_back(std::move(s));
@@ -216,7 +255,7 @@ std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& 
                                 const std::vector<double>& heights, const SliceOptions& options) {
   std::vector<Layer> layers(heights.size());
   parallel_for(heights.size(), options.threads,
-               [&](std::size_t k) { layers[k] = slice_layer(surface, analysis, f, heights[k], options.march); });
+               [&](std::size_t k) { layers[k] = slice_layer(surface, analysis, f, heights[k], options); });
   return layers;
 }
 

@@ -31,16 +31,18 @@ struct Layer {
   std::vector<SliceContour> contours;
   std::size_t vertices = 0;
   int open_pieces = 0;  // marched pieces that did not close
+  double bias_shift = 0.0;  // the largest in-plane move of the MLS-bias correction (mm)
   std::vector<std::string> warnings;
 };
 
 struct SliceOptions {
   MarchOptions march;  // chord_tol: --chord-tol (default 0.005 mm)
+  bool bias_correction = true;  // core/bias_correction.hpp; --no-bias-correction
   unsigned threads = 0;
 };
 
 Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
-                  const MarchOptions& march);
+                  const SliceOptions& options);
 
 // Slices every height; layers are independent and sliced in parallel, with the same
 // result for any thread count.

@@ -8,12 +8,14 @@ target_include_directories(mlslice_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} 
 # core/: pure maths, no files.
 add_executable(mlslice_core_tests
   core/analytic_shape_test.cpp
+  core/bias_correction_test.cpp
   core/contour_march_test.cpp
   core/critical_entities_test.cpp
   core/mls_evaluate_test.cpp
   core/mls_kernel_test.cpp
   core/mls_projection_test.cpp
   core/noise_estimate_test.cpp
+  core/polygon_crossing_test.cpp
   core/reeb_graph_test.cpp
   core/slicer_test.cpp
   core/spatial_sort_test.cpp

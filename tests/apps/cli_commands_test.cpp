@@ -179,8 +179,19 @@ TEST_CASE("slice writes CLI, SLC and SVG that inspect reads back, every layer ma
   CHECK(slurp(d.file("a.svg")).find("<svg") == 0);
   const std::string report = slurp(d.file("r.json"));
   for (const char* key : {"\"layers\":", "\"zeta\":", "\"status\": \"ok\"", "\"mismatched_layers\": 0",
-                          "\"mls\":", "\"timing_s\":", "\"slice\":"})
+                          "\"mls\":", "\"timing_s\":", "\"slice\":", "\"bias_correction\": true", "\"bias_shift\":"})
     CHECK(report.find(key) != std::string::npos);
+}
+
+TEST_CASE("slice --no-bias-correction keeps the MLS zero set", "[cli][slice]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  REQUIRE(run_mlslice({"slice", example, "-o", d.file("c.cli"), "--layer-height", "2"}).status == 0);
+  REQUIRE(run_mlslice({"slice", example, "-o", d.file("z.cli"), "--layer-height", "2", "--no-bias-correction",
+                       "--report", d.file("z.json")})
+              .status == 0);
+  CHECK(slurp(d.file("c.cli")) != slurp(d.file("z.cli")));
+  CHECK(slurp(d.file("z.json")).find("\"bias_correction\": false") != std::string::npos);
 }
 
 TEST_CASE("slice output is byte-identical for any thread count", "[cli][slice]") {

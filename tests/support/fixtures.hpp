@@ -1,6 +1,7 @@
 #pragma once
 // Sampled analytic surfaces with a brute-force neighbour search, for core/ tests that
 // must not depend on io/.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -35,6 +36,36 @@ inline SampledSurface sampled_surface(ShapeKind kind, std::size_t n, double nois
   Random rng(seed);
   s.cloud = sample_shape(*s.shape, n, noise, rng);
   s.h = h_factor * nominal_h(*s.shape, n);
+  s.index = std::make_unique<UniformGridIndex>(s.cloud.points, 3.0 * s.h);
+  s.surface = std::make_unique<MlsSurface>(s.cloud, *s.index, s.h);
+  return s;
+}
+
+// Mean distance to the k nearest neighbours over the samples (CGAL's compute_average_spacing,
+// which the command line uses), by brute force over a grid.
+inline double average_spacing(const PointCloud& cloud, double search_radius, int k = 6) {
+  UniformGridIndex index(cloud.points, search_radius);
+  std::vector<std::uint32_t> nb;
+  std::vector<double> d;
+  double sum = 0.0;
+  std::size_t counted = 0;
+  for (const Eigen::Vector3d& p : cloud.points) {
+    index.radius_search(p, search_radius, nb);
+    d.clear();
+    for (std::uint32_t i : nb) d.push_back((cloud.points[i] - p).norm());
+    if (d.size() < static_cast<std::size_t>(k) + 1) continue;
+    std::partial_sort(d.begin(), d.begin() + k + 1, d.end());
+    for (int j = 1; j <= k; ++j) sum += d[static_cast<std::size_t>(j)];  // d[0] is the point itself
+    counted += static_cast<std::size_t>(k);
+  }
+  return counted ? sum / static_cast<double>(counted) : 0.0;
+}
+
+// A noisy sample with the command line's h for noisy input (3 x its measured spacing,
+// apps/input_options.hpp).
+inline SampledSurface noisy_sampled_surface(ShapeKind kind, std::size_t n, double noise, std::uint64_t seed = 7) {
+  SampledSurface s = sampled_surface(kind, n, noise, seed);
+  s.h = 3.0 * average_spacing(s.cloud, 4.0 * nominal_spacing(*s.shape, n) + 3.0 * noise);
   s.index = std::make_unique<UniformGridIndex>(s.cloud.points, 3.0 * s.h);
   s.surface = std::make_unique<MlsSurface>(s.cloud, *s.index, s.h);
   return s;
