@@ -7,6 +7,7 @@
 
 #include "core/mls_projection.hpp"
 #include "core/slicer.hpp"
+#include "support/exact_slices.hpp"
 #include "support/fixtures.hpp"
 
 using namespace mlslice;
@@ -40,7 +41,8 @@ namespace {
 
 struct Accuracy {
   double max = 0, mean = 0;
-  std::size_t mismatches = 0;
+  std::size_t mismatches = 0;     // layers whose count differs from ζ(z)
+  std::size_t wrong_topology = 0;  // layers away from critical heights whose count differs from the exact slice
 };
 
 Accuracy slice_accuracy(const test::SampledSurface& s, bool correct) {
@@ -56,6 +58,12 @@ Accuracy slice_accuracy(const test::SampledSurface& s, bool correct) {
   std::size_t n = 0;
   for (const Layer& l : layers) {
     if (static_cast<int>(l.contours.size()) != l.zeta) ++acc.mismatches;
+    // The exact analytic slice, away from the true critical heights (the MLS and the noise
+    // move them by up to about h).
+    bool near_critical = false;
+    for (const CriticalPoint& e : a.entities.entities) near_critical |= std::abs(e.height - l.z) < s.h;
+    if (!near_critical && static_cast<int>(l.contours.size()) != test::exact_contours(s.shape->kind(), l.z))
+      ++acc.wrong_topology;
     for (const SliceContour& c : l.contours)
       for (const auto& p : c.points) {
         const double d = s.shape->distance(Eigen::Vector3d(p.x(), p.y(), l.z_sliced));
@@ -94,6 +102,7 @@ TEST_CASE("slices with the bias correction lie within σ of the true surface", "
       shape_name(kind).c_str(), sigma, s.h, raw.max, raw.mean, cor.max, cor.mean, sigma > 0 ? cor.max / sigma : 0.0,
       100.0 * cor.max / diag);
   CHECK(cor.mismatches == 0);
+  CHECK(cor.wrong_topology == 0);
   CHECK(cor.mean < raw.mean);
   if (sigma > 0) CHECK(cor.max < sigma);         // the paper's figure for its knot
   if (sigma == 0) CHECK(cor.max < 1e-3 * diag);  // the project's figure for clean scans
