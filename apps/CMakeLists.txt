@@ -8,7 +8,9 @@ add_executable(mlslice
   command_slice.cpp
   command_info.cpp
   command_sample.cpp
+  fdm_options.cpp
   input_options.cpp
+  profile.cpp
   timer.cpp
 )
 target_link_libraries(mlslice PRIVATE mlslice_core mlslice_io mlslice_toolpath Boost::program_options

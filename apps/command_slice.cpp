@@ -1,17 +1,22 @@
 // mlslice slice INPUT -o OUT [-o OUT2 ...]: topologically guaranteed layers as CLI, SLC
 // and SVG, with a JSON report.
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "apps/command_line.hpp"
+#include "apps/fdm_options.hpp"
 #include "apps/input_options.hpp"
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
 #include "core/slicer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
+#include "io/write_gcode.hpp"
 #include "io/write_layers.hpp"
+#include "io/write_toolpath_svg.hpp"
+#include "toolpath/layer_regions.hpp"
 
 namespace mlslice {
 
@@ -86,7 +91,7 @@ int run_slice(const Args& args) {
   unsigned threads = 0;
   po::options_description options("Options");
   options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")(
-      "output,o", po::value(&outputs)->required(), "layer file: .cli, .slc or .svg (repeat for several)")(
+      "output,o", po::value(&outputs)->required(), "layer file: .cli, .slc, .svg or .gcode (repeat for several)")(
       "layer-height", po::value(&layer_height)->default_value(0.1),
       "layer thickness H, mm; planes at z0 + (k + 1/2) H")("z-origin", po::value(&z_origin),
                                                            "z0 (default: the lowest point of the surface)")(
@@ -101,10 +106,15 @@ int run_slice(const Args& args) {
       "report", po::value(&report), "write a JSON report: layers, ζ, critical points, timing")(
       "threads", po::value(&threads), "threads (default: all cores)");
   options.add(input_options_description(input));
+  std::vector<std::string> profiles;
+  options.add_options()("load", po::value(&profiles)->composing(),
+                        "INI profile (repeatable; later files win, the command line wins over all)");
+  FdmOptions fdm;
+  options.add(fdm_options_description(fdm));
   po::positional_options_description positional;
   positional.add("input", 1);
   po::variables_map vm;
-  if (!parse_command(args, "mlslice slice INPUT -o OUT.cli [-o OUT.slc -o OUT.svg] [options]",
+  if (!parse_command(args, "mlslice slice INPUT -o OUT.cli [-o OUT.slc -o OUT.svg -o OUT.gcode] [options]",
                      "Slices the MLS surface of a point cloud into layers with the topology of the surface:\n"
                      "seeds from the enhanced Reeb graph, contours marched along plane ∩ surface, the count\n"
                      "of every layer checked against ζ(z). Exit status 3 with --strict if a layer differs.",
@@ -115,13 +125,40 @@ int run_slice(const Args& args) {
   if (!(cli_units > 0)) throw InputError("--cli-units: expected a positive number of mm per unit");
   if (cli_format != "ascii" && cli_format != "binary")
     throw InputError("--cli-format: '" + cli_format + "', expected ascii or binary");
+  bool gcode = false;
   for (const std::string& o : outputs) {
     const std::string ext = std::filesystem::path(o).extension().string();
-    if (ext != ".cli" && ext != ".slc" && ext != ".svg")
-      throw InputError(o + ": unknown layer format '" + ext + "', expected .cli, .slc or .svg");
+    if (ext != ".cli" && ext != ".slc" && ext != ".svg" && ext != ".gcode")
+      throw InputError(o + ": unknown layer format '" + ext + "', expected .cli, .slc, .svg or .gcode");
+    gcode |= ext == ".gcode";
   }
   std::vector<double> explicit_planes;
   if (!planes.empty()) explicit_planes = parse_planes(planes);
+  if (gcode) {
+    if (!explicit_planes.empty())
+      throw InputError("--planes: not with G-code output, whose layers follow --layer-height");
+    finish_fdm_options(fdm, layer_height);
+    fdm.toolpath.threads = threads;
+    fdm.gcode.version = MLSLICE_VERSION;
+    for (const auto& [name, value] : vm) {
+      if (value.defaulted() || name == "input" || name == "output" || name == "load") continue;
+      std::ostringstream v;
+      const auto& any = value.value();
+      if (any.type() == typeid(double))
+        v << boost::any_cast<double>(any);
+      else if (any.type() == typeid(int))
+        v << boost::any_cast<int>(any);
+      else if (any.type() == typeid(unsigned))
+        v << boost::any_cast<unsigned>(any);
+      else if (any.type() == typeid(bool))
+        v << (boost::any_cast<bool>(any) ? 1 : 0);
+      else if (any.type() == typeid(std::string))
+        v << boost::any_cast<std::string>(any);
+      else
+        continue;
+      fdm.gcode.settings.emplace_back(name, v.str());
+    }
+  }
 
   Timer total, t;
   PreparedInput in = prepare_input(file, input);
@@ -135,9 +172,22 @@ int run_slice(const Args& args) {
     zmin = a.entities.entities.front().height;
     zmax = a.entities.entities.back().height;
   }
-  const std::vector<double> heights =
-      !explicit_planes.empty() ? explicit_planes
-                               : layer_heights(zmin, zmax, layer_height, vm.count("z-origin") ? z_origin : zmin);
+  const double z0 = vm.count("z-origin") ? z_origin : zmin;
+  // G-code: a first layer of --first-layer-height, then --layer-height; each plane at the
+  // middle of its layer (as PrusaSlicer slices).
+  std::vector<double> print_top, print_height;
+  std::vector<double> heights;
+  if (gcode) {
+    for (double bottom = 0.0; z0 + bottom < zmax;) {
+      const double hk = print_top.empty() ? fdm.first_layer_height : layer_height;
+      heights.push_back(z0 + bottom + 0.5 * hk);
+      print_top.push_back(bottom + hk);
+      print_height.push_back(hk);
+      bottom += hk;
+    }
+  } else {
+    heights = !explicit_planes.empty() ? explicit_planes : layer_heights(zmin, zmax, layer_height, z0);
+  }
   SliceOptions so;
   so.march.chord_tol = chord_tol;
   so.bias_correction = !no_bias_correction;
@@ -161,12 +211,56 @@ int run_slice(const Args& args) {
   co.binary = cli_format == "binary";
   co.units = cli_units;
   co.stamp = stamp;
+  std::vector<PrintLayer> print;
+  GcodeSummary gsum;
+  if (gcode) {
+    // Placement: the part's lowest point at z = 0, its bounding box centred on --center.
+    const BoundingBox b = layers_bounds(layers);
+    const Eigen::Vector2d size(b.max.x() - b.min.x(), b.max.y() - b.min.y());
+    const Eigen::Vector2d shift(fdm.center_x - 0.5 * (b.min.x() + b.max.x()),
+                                fdm.center_y - 0.5 * (b.min.y() + b.max.y()));
+    const double bed_w = fdm.bed_max_x - fdm.bed_min_x, bed_d = fdm.bed_max_y - fdm.bed_min_y;
+    auto mm = [](double v) {
+      std::ostringstream o;
+      o.setf(std::ios::fixed);
+      o.precision(1);
+      o << v;
+      return o.str();
+    };
+    if (b.min.x() + shift.x() < fdm.bed_min_x || b.max.x() + shift.x() > fdm.bed_max_x ||
+        b.min.y() + shift.y() < fdm.bed_min_y || b.max.y() + shift.y() > fdm.bed_max_y)
+      throw InputError(file + ": the part (" + mm(size.x()) + " x " + mm(size.y()) + " mm) placed at " +
+                       mm(fdm.center_x) + "," + mm(fdm.center_y) + " does not fit the bed (" + mm(bed_w) + " x " +
+                       mm(bed_d) + " mm)");
+    std::vector<FdmLayerInput> fl(layers.size());
+    int slivers = 0;
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+      LayerRegions r = layer_regions(layers[k], fdm.toolpath.extrusion_width, shift);
+      slivers += r.slivers_dropped;
+      fl[k] = {print_top[k], print_height[k], std::move(r.regions)};
+    }
+    FdmStats stats;
+    print = plan_fdm_toolpaths(fl, fdm.toolpath, &stats);
+    timing.emplace_back("toolpaths", t.lap());
+    for (const PrintLayer& l : print)
+      for (const std::string& w : l.warnings) std::cerr << "warning: " << w << "\n";
+    if (slivers > 0) std::cerr << "warning: " << slivers << " sliver(s) smaller than the extrusion width dropped\n";
+  }
+  std::vector<std::size_t> preview;
+  if (!fdm.preview_layers.empty()) {
+    if (!gcode) throw InputError("--preview-layers: only with a .gcode output (it previews the toolpaths)");
+    preview = parse_preview_layers(fdm.preview_layers, print.size());
+  }
   for (const std::string& o : outputs) {
     const std::string ext = std::filesystem::path(o).extension().string();
     if (ext == ".cli")
       write_cli(o, layers, co);
     else if (ext == ".slc")
       write_slc(o, layers, explicit_planes.empty() ? layer_height : 0.0);
+    else if (ext == ".gcode")
+      gsum = write_gcode_file(o, print, fdm.gcode);
+    else if (!preview.empty())
+      write_toolpath_svg(o, print, preview);
     else
       write_svg(o, layers);
   }
@@ -175,6 +269,10 @@ int run_slice(const Args& args) {
   if (!report.empty()) write_report(report, in, a, layers, timing, so);
   std::cout << file << ": " << layers.size() << " layers, " << contours << " contours, " << vertices << " vertices, "
             << mismatches << " layer(s) differing from ζ(z); genus " << a.genus << "\n";
+  if (gcode)
+    std::cout << "G-code: " << gsum.layers << " layers, filament " << std::fixed << std::setprecision(2)
+              << gsum.filament_mm << " mm (" << gsum.filament_cm3 << " cm3), estimated printing time "
+              << format_duration(gsum.time_s) << "\n";
   return 0;
 }
 

@@ -5,6 +5,7 @@
 
 #include "apps/command_line.hpp"
 #include "apps/commands.hpp"
+#include "apps/profile.hpp"
 #include "core/input_error.hpp"
 
 namespace mlslice {
@@ -16,6 +17,12 @@ bool parse_command(const Args& args, const std::string& usage, const std::string
                    po::variables_map& vm) {
   options.add_options()("help,h", "show this help");
   po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+  // Profiles: a value already stored wins, so the command line first, then the last file.
+  if (options.find_nothrow("load", false) && vm.count("load")) {
+    const auto files = vm["load"].as<std::vector<std::string>>();
+    for (auto f = files.rbegin(); f != files.rend(); ++f)
+      po::store(po::command_line_parser(profile_tokens(*f, options)).options(options).run(), vm);
+  }
   if (vm.count("help")) {
     std::cout << "usage: " << usage << "\n\n" << about << "\n\n" << options << "\n";
     return false;

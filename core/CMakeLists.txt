@@ -14,6 +14,7 @@ add_library(mlslice_core
   mls_projection.cpp
   noise_estimate.cpp
   polygon_crossing.cpp
+  print_path.cpp
   random.cpp
   reeb_graph.cpp
   slicer.cpp

@@ -13,7 +13,9 @@ add_library(mlslice_io
   point_format.cpp
   read_layers.cpp
   read_point_cloud.cpp
+  write_gcode.cpp
   write_graph_ply.cpp
+  write_toolpath_svg.cpp
   write_layers.cpp
   text_records.cpp
   write_point_cloud.cpp

@@ -4,7 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev
-          libboost-program-options-dev libtbb-dev catch2)
+          libboost-program-options-dev libtbb-dev catch2 libpolyclipping-dev pkg-config
+          printrun-common)
 
 install_packages() {
   local missing=()

@@ -38,6 +38,17 @@ target_link_libraries(mlslice_io_tests PRIVATE mlslice_io mlslice_test_main)
 target_compile_definitions(mlslice_io_tests PRIVATE MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 catch_discover_tests(mlslice_io_tests TEST_PREFIX "io: ")
 
+# toolpath/: regions, offsets, perimeters, infill, solid layers (Clipper).
+add_executable(mlslice_toolpath_tests
+  toolpath/fdm_toolpaths_test.cpp
+  toolpath/infill_test.cpp
+  toolpath/perimeters_test.cpp
+  toolpath/polygon_ops_test.cpp
+  toolpath/solid_layers_test.cpp
+)
+target_link_libraries(mlslice_toolpath_tests PRIVATE mlslice_toolpath mlslice_test_main)
+catch_discover_tests(mlslice_toolpath_tests TEST_PREFIX "toolpath: ")
+
 # apps/: the command line, run as a user runs it.
 add_executable(mlslice_cli_tests
   apps/cli_bad_input_test.cpp

@@ -1,5 +1,16 @@
-# toolpath/: contours to regions, perimeters, infill and hatches (Clipper).
-# Filled by the G-code and SLS issues; until then it only holds the target so
-# that the layering rules are enforced from the first commit.
-add_library(mlslice_toolpath INTERFACE)
-target_link_libraries(mlslice_toolpath INTERFACE mlslice_core)
+# toolpath/: contours to regions, perimeters, infill and solid layers (Clipper, from
+# Debian's libpolyclipping-dev). Depends on core/ types; never on io/.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+
+add_library(mlslice_toolpath
+  fdm_toolpaths.cpp
+  infill.cpp
+  layer_regions.cpp
+  path_order.cpp
+  perimeters.cpp
+  polygon_ops.cpp
+  polygon_set.cpp
+  solid_layers.cpp
+)
+target_link_libraries(mlslice_toolpath PUBLIC mlslice_core PRIVATE PkgConfig::POLYCLIPPING)

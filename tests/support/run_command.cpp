@@ -20,7 +20,9 @@ std::string slurp(const std::string& path) {
 }
 }  // namespace
 
-CommandResult run_mlslice(const std::vector<std::string>& args) {
+CommandResult run_mlslice(const std::vector<std::string>& args) { return run_program(MLSLICE_BINARY, args); }
+
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args) {
   TempDir io;
   const std::string out_path = io.file("stdout"), err_path = io.file("stderr");
   const pid_t pid = fork();
@@ -28,7 +30,7 @@ CommandResult run_mlslice(const std::vector<std::string>& args) {
   if (pid == 0) {
     if (!freopen(out_path.c_str(), "w", stdout) || !freopen(err_path.c_str(), "w", stderr)) _exit(127);
     std::vector<char*> argv;
-    std::string binary = MLSLICE_BINARY;
+    std::string binary = program;
     argv.push_back(binary.data());
     std::vector<std::string> copy = args;
     for (auto& a : copy) argv.push_back(a.data());

@@ -16,4 +16,7 @@ struct CommandResult {
 // Arguments are passed without a shell (fork/exec), so they need no quoting.
 CommandResult run_mlslice(const std::vector<std::string>& args);
 
+// Any program, by absolute path.
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args);
+
 }  // namespace mlslice::test

@@ -1,0 +1,162 @@
+#include "apps/fdm_options.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/input_error.hpp"
+
+namespace mlslice {
+
+namespace po = boost::program_options;
+
+po::options_description fdm_options_description(FdmOptions& o) {
+  po::options_description d("FDM options (G-code output; PrusaSlicer's names)");
+  FdmToolpathSettings& t = o.toolpath;
+  GcodeSettings& g = o.gcode;
+  d.add_options()("first-layer-height", po::value(&o.first_layer_height)->default_value(0.2), "mm")(
+      "perimeters", po::value(&t.perimeters)->default_value(2), "perimeter loops")(
+      "extrusion-width", po::value(&t.extrusion_width)->default_value(0.45), "mm")(
+      "nozzle-diameter", po::value(&g.nozzle_diameter)->default_value(0.4), "mm")(
+      "filament-diameter", po::value(&g.filament_diameter)->default_value(1.75), "mm")(
+      "extrusion-multiplier", po::value(&g.extrusion_multiplier)->default_value(1.0), "flow factor")(
+      "fill-density", po::value(&o.fill_density)->default_value("20%"), "sparse infill: 20% or 0.2")(
+      "fill-pattern", po::value(&o.fill_pattern)->default_value("rectilinear"), "rectilinear, grid or concentric")(
+      "fill-angle", po::value(&t.fill_angle)->default_value(45.0), "degrees (rectilinear turns 90° each layer)")(
+      "top-solid-layers", po::value(&t.top_solid_layers)->default_value(3), "solid layers under a top surface")(
+      "bottom-solid-layers", po::value(&t.bottom_solid_layers)->default_value(3), "solid layers over a bottom")(
+      "external-perimeters-first", po::bool_switch(&t.external_perimeters_first), "print the outer loop first")(
+      "infill-overlap", po::value(&t.infill_overlap)->default_value(0.25), "of the width, into the perimeters")(
+      "skirts", po::value(&t.skirts)->default_value(1), "skirt loops around the first layer")(
+      "skirt-distance", po::value(&t.skirt_distance)->default_value(6.0), "mm from the part")(
+      "temperature", po::value(&g.temperature)->default_value(210.0), "hotend, °C")(
+      "bed-temperature", po::value(&g.bed_temperature)->default_value(60.0), "°C")(
+      "fan-speed", po::value(&g.fan_speed)->default_value(100.0), "percent from layer 2 on (0: off)")(
+      "retract-length", po::value(&g.retract_length)->default_value(0.8), "mm")(
+      "retract-speed", po::value(&g.retract_speed)->default_value(35.0), "mm/s")(
+      "retract-lift", po::value(&g.retract_lift)->default_value(0.0), "mm, z hop on retracted travels")(
+      "retract-before-travel", po::value(&g.retract_before_travel)->default_value(2.0), "mm, shorter travels keep")(
+      "travel-speed", po::value(&g.travel_speed)->default_value(130.0), "mm/s")(
+      "perimeter-speed", po::value(&g.perimeter_speed)->default_value(45.0), "mm/s")(
+      "external-perimeter-speed", po::value(&g.external_perimeter_speed)->default_value(25.0), "mm/s")(
+      "infill-speed", po::value(&g.infill_speed)->default_value(80.0), "mm/s")(
+      "solid-infill-speed", po::value(&g.solid_infill_speed)->default_value(20.0), "mm/s")(
+      "top-solid-infill-speed", po::value(&g.top_solid_infill_speed)->default_value(15.0), "mm/s")(
+      "first-layer-speed", po::value(&g.first_layer_speed)->default_value(30.0), "mm/s")(
+      "gcode-flavor", po::value(&o.gcode_flavor)->default_value("marlin"), "marlin, reprap or klipper")(
+      "use-relative-e-distances", po::bool_switch(&g.relative_e), "M83 relative E")(
+      "start-gcode", po::value(&o.start_gcode_file), "start template file ({temperature} ...)")(
+      "end-gcode", po::value(&o.end_gcode_file), "end template file")(
+      "bed-shape", po::value(&o.bed_shape)->default_value("0x0,200x0,200x200,0x200"), "bed corners, mm")(
+      "center", po::value(&o.center), "X,Y of the part on the bed (default: the bed's centre)")(
+      "preview-layers", po::value(&o.preview_layers), "layers (1-based: 1,5,10 or all) for the .svg preview");
+  return d;
+}
+
+namespace {
+
+double parse_number(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw InputError("--" + option + ": expected a number, got '" + text + "'");
+  return v;
+}
+
+std::string read_file(const std::string& option, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the --" + option + " file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void require_positive(const char* name, double v) {
+  if (!(v > 0)) throw InputError(std::string("--") + name + ": expected a positive number, got " + std::to_string(v));
+}
+
+}  // namespace
+
+void finish_fdm_options(FdmOptions& o, double layer_height) {
+  FdmToolpathSettings& t = o.toolpath;
+  GcodeSettings& g = o.gcode;
+  std::string d = o.fill_density;
+  const bool percent = !d.empty() && d.back() == '%';
+  if (percent) d.pop_back();
+  t.fill_density = parse_number("fill-density", d) / (percent ? 100.0 : 1.0);
+  if (!(t.fill_density >= 0 && t.fill_density <= 1))
+    throw InputError("--fill-density: expected 0-100% or 0-1, got '" + o.fill_density + "'");
+  try {
+    t.fill_pattern = parse_fill_pattern(o.fill_pattern);
+    g.flavor = parse_gcode_flavor(o.gcode_flavor);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string(e.what()));
+  }
+  require_positive("first-layer-height", o.first_layer_height);
+  require_positive("extrusion-width", t.extrusion_width);
+  require_positive("nozzle-diameter", g.nozzle_diameter);
+  require_positive("filament-diameter", g.filament_diameter);
+  require_positive("extrusion-multiplier", g.extrusion_multiplier);
+  for (double s : {g.travel_speed, g.perimeter_speed, g.external_perimeter_speed, g.infill_speed, g.solid_infill_speed,
+                   g.top_solid_infill_speed, g.first_layer_speed, g.retract_speed})
+    if (!(s > 0)) throw InputError("speeds must be positive (mm/s), got " + std::to_string(s));
+  if (t.perimeters < 0 || t.top_solid_layers < 0 || t.bottom_solid_layers < 0 || t.skirts < 0)
+    throw InputError("--perimeters, --top-solid-layers, --bottom-solid-layers, --skirts: expected 0 or more");
+  if (o.first_layer_height > g.nozzle_diameter || layer_height > g.nozzle_diameter)
+    throw InputError("--layer-height / --first-layer-height: at most the nozzle diameter (" +
+                     std::to_string(g.nozzle_diameter) + " mm)");
+  g.first_layer_height = o.first_layer_height;
+  g.layer_height = layer_height;
+  // Bed: "0x0,200x0,200x200,0x200" (PrusaSlicer) or "200x200".
+  std::vector<std::pair<double, double>> corners;
+  std::stringstream ss(o.bed_shape);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const auto x = item.find('x');
+    if (x == std::string::npos) throw InputError("--bed-shape: expected points like 200x200, got '" + item + "'");
+    corners.emplace_back(parse_number("bed-shape", item.substr(0, x)), parse_number("bed-shape", item.substr(x + 1)));
+  }
+  if (corners.size() == 1) corners.insert(corners.begin(), {0.0, 0.0});
+  if (corners.size() < 2) throw InputError("--bed-shape: expected at least one point, got '" + o.bed_shape + "'");
+  o.bed_min_x = o.bed_max_x = corners[0].first;
+  o.bed_min_y = o.bed_max_y = corners[0].second;
+  for (const auto& [x, y] : corners) {
+    o.bed_min_x = std::min(o.bed_min_x, x), o.bed_max_x = std::max(o.bed_max_x, x);
+    o.bed_min_y = std::min(o.bed_min_y, y), o.bed_max_y = std::max(o.bed_max_y, y);
+  }
+  if (!(o.bed_max_x > o.bed_min_x && o.bed_max_y > o.bed_min_y))
+    throw InputError("--bed-shape: the bed has no area ('" + o.bed_shape + "')");
+  g.bed_x = o.bed_max_x;
+  g.bed_y = o.bed_max_y;
+  o.center_x = 0.5 * (o.bed_min_x + o.bed_max_x);
+  o.center_y = 0.5 * (o.bed_min_y + o.bed_max_y);
+  if (!o.center.empty()) {
+    const auto c = o.center.find(',');
+    if (c == std::string::npos) throw InputError("--center: expected X,Y, got '" + o.center + "'");
+    o.center_x = parse_number("center", o.center.substr(0, c));
+    o.center_y = parse_number("center", o.center.substr(c + 1));
+  }
+  if (!o.start_gcode_file.empty()) g.start_gcode = read_file("start-gcode", o.start_gcode_file);
+  if (!o.end_gcode_file.empty()) g.end_gcode = read_file("end-gcode", o.end_gcode_file);
+}
+
+std::vector<std::size_t> parse_preview_layers(const std::string& text, std::size_t layer_count) {
+  std::vector<std::size_t> out;
+  if (text == "all") {
+    for (std::size_t k = 1; k <= layer_count; ++k) out.push_back(k);
+    return out;
+  }
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const double v = parse_number("preview-layers", item);
+    if (!(v >= 1 && v <= static_cast<double>(layer_count) && v == std::floor(v)))
+      throw InputError("--preview-layers: layer " + item + " is not between 1 and " + std::to_string(layer_count));
+    out.push_back(static_cast<std::size_t>(v));
+  }
+  return out;
+}
+
+}  // namespace mlslice

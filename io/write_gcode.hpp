@@ -1,0 +1,66 @@
+#pragma once
+// G-code for FDM printers (Marlin, RepRap, Klipper) from planned toolpaths, with
+// PrusaSlicer's comments (;LAYER_CHANGE, ;Z:, ;HEIGHT:, ;TYPE:, ;WIDTH:) and footer
+// (filament used, estimated printing time) so that viewers and print-farm tools read it.
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/print_path.hpp"
+
+namespace mlslice {
+
+enum class GcodeFlavor { Marlin, RepRap, Klipper };
+GcodeFlavor parse_gcode_flavor(const std::string& name);  // throws std::invalid_argument
+const char* to_string(GcodeFlavor f);
+
+struct GcodeSettings {
+  GcodeFlavor flavor = GcodeFlavor::Marlin;
+  bool relative_e = false;  // M83; else M82 with G92 E0 at every layer
+  double filament_diameter = 1.75;
+  double extrusion_multiplier = 1.0;
+  double temperature = 210.0, bed_temperature = 60.0;  // °C
+  double retract_length = 0.8;                         // mm of filament
+  double retract_speed = 35.0;                         // mm/s
+  double retract_lift = 0.0;                           // mm (z hop on retracted travels)
+  double retract_before_travel = 2.0;                  // mm: shorter travels do not retract
+  double travel_speed = 130.0, perimeter_speed = 45.0, external_perimeter_speed = 25.0;
+  double infill_speed = 80.0, solid_infill_speed = 20.0, top_solid_infill_speed = 15.0;
+  double first_layer_speed = 30.0;  // mm/s, every extrusion of layer 1
+  double fan_speed = 100.0;         // percent from layer 2 on; 0: no fan commands
+  double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
+  double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders
+  std::string start_gcode, end_gcode;   // templates; empty: the defaults below
+  // Written as "; key = value" comments in the header.
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::string version = "0.1.0";
+};
+
+// The default templates (placeholders in braces, see docs/gcode.md).
+extern const char* const kDefaultStartGcode;
+extern const char* const kDefaultEndGcode;
+
+// Replaces {name} with its value; an unknown name throws std::invalid_argument naming it.
+std::string expand_template(const std::string& text, const std::vector<std::pair<std::string, std::string>>& values);
+
+// E per mm of path: the rounded-rectangle bead of PrusaSlicer, A = h (w − h (1 − π/4)),
+// times the multiplier over the filament's cross-section.
+double extrusion_per_mm(double width, double height, double filament_diameter, double multiplier);
+
+struct GcodeSummary {
+  double filament_mm = 0.0;  // net filament pushed (retractions cancel)
+  double filament_cm3 = 0.0;
+  double time_s = 0.0;  // constant feed rates, acceleration ignored
+  std::size_t layers = 0;
+};
+
+std::string format_duration(double seconds);  // "1h 2m 3s", PrusaSlicer's words
+
+GcodeSummary write_gcode(std::ostream& out, const std::vector<PrintLayer>& layers, const GcodeSettings& settings);
+
+// Written to a temporary name and renamed when complete.
+GcodeSummary write_gcode_file(const std::string& path, const std::vector<PrintLayer>& layers,
+                              const GcodeSettings& settings);
+
+}  // namespace mlslice

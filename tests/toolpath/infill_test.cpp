@@ -1,0 +1,99 @@
+#include "toolpath/infill.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "toolpath/polygon_ops.hpp"
+
+using namespace mlslice;
+
+namespace {
+Polygon square(double x, double y, double a) { return {{x, y}, {x + a, y}, {x + a, y + a}, {x, y + a}}; }
+Polygon reversed(Polygon p) {
+  std::reverse(p.begin(), p.end());
+  return p;
+}
+double total_length(const std::vector<Polyline>& ls) {
+  double t = 0;
+  for (const auto& l : ls) t += length(l);
+  return t;
+}
+}  // namespace
+
+TEST_CASE("rectilinear lines lie inside the region at the set spacing", "[toolpath][infill]") {
+  const ExPolygons ring{{square(0, 0, 20), {reversed(square(7, 7, 6))}}};
+  const double w = 0.45, density = GENERATE(0.2, 0.5, 1.0);
+  InfillParams p;
+  p.density = density;
+  p.width = w;
+  p.connect = false;
+  const auto lines = fill_region(ring, p);
+  REQUIRE(!lines.empty());
+  const ExPolygons grown = offset(ring, 1e-6);
+  for (const auto& l : lines)
+    for (const auto& q : l) REQUIRE(contains(grown, q));
+  // At 45° the lines are w / density apart: their length is the area over the spacing,
+  // up to one spacing's worth at the boundaries.
+  const double spacing = w / density;
+  CHECK(total_length(lines) == Approx(area(ring) / spacing).epsilon(0.03));
+  // Neighbouring lines are one spacing apart (measured across the lines).
+  const Eigen::Vector2d nrm(-std::sqrt(0.5), std::sqrt(0.5));
+  std::vector<double> s;
+  for (const auto& l : lines) s.push_back(l.front().dot(nrm));
+  std::sort(s.begin(), s.end());
+  s.erase(std::unique(s.begin(), s.end(), [](double a, double b) { return std::abs(a - b) < 1e-6; }), s.end());
+  for (std::size_t i = 1; i < s.size(); ++i) CHECK(s[i] - s[i - 1] == Approx(spacing).margin(1e-5));
+}
+
+TEST_CASE("rectilinear infill turns 90 degrees every layer", "[toolpath][infill]") {
+  const ExPolygons sq{{square(0, 0, 10), {}}};
+  InfillParams p;
+  p.connect = false;
+  for (int layer : {0, 1}) {
+    p.layer = layer;
+    const auto lines = fill_region(sq, p);
+    const Eigen::Vector2d d = (lines.front().back() - lines.front().front()).normalized();
+    const double angle = std::atan2(d.y(), d.x()) * 180.0 / 3.14159265358979323846;
+    const double expected = layer == 0 ? 45.0 : 135.0;
+    CHECK(std::fmod(angle + 360.0, 180.0) == Approx(expected).margin(1e-6));
+  }
+}
+
+TEST_CASE("connected lines stay inside, and keep the material", "[toolpath][infill]") {
+  const ExPolygons ring{{square(0, 0, 20), {reversed(square(7, 7, 6))}}};
+  InfillParams p;
+  p.density = 0.3;
+  p.connect = false;
+  const auto loose = fill_region(ring, p);
+  p.connect = true;
+  const auto joined = fill_region(ring, p);
+  CHECK(joined.size() < loose.size() / 3);  // far fewer travels
+  for (const auto& l : joined)
+    for (std::size_t i = 1; i < l.size(); ++i) REQUIRE(segment_inside(offset(ring, 1e-5), l[i - 1], l[i]));
+  // Connectors add at most one spacing per join.
+  CHECK(total_length(joined) >= total_length(loose));
+  CHECK(total_length(joined) < total_length(loose) + static_cast<double>(loose.size()) * 2 * 0.45 / 0.3);
+}
+
+TEST_CASE("grid and concentric infill stay inside and fill at the density", "[toolpath][infill]") {
+  const ExPolygons sq{{square(0, 0, 20), {}}};
+  const ExPolygons grown = offset(sq, 1e-5);
+  InfillParams p;
+  p.density = 0.25;
+  p.connect = false;
+  p.pattern = FillPattern::Grid;  // both directions at twice the spacing
+  auto lines = fill_region(sq, p);
+  for (const auto& l : lines)
+    for (const auto& q : l) REQUIRE(contains(grown, q));
+  CHECK(total_length(lines) == Approx(400.0 / (0.45 / 0.25)).epsilon(0.03));
+  p.pattern = FillPattern::Concentric;  // loops 1.8 mm apart from the boundary in
+  lines = fill_region(sq, p);
+  REQUIRE(lines.size() == 6);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    for (const auto& q : lines[i]) REQUIRE(contains(grown, q));
+    CHECK(length(lines[i]) == Approx(4 * (20 - 2 * 1.8 * static_cast<double>(i))).margin(1e-4));
+  }
+  CHECK(parse_fill_pattern("grid") == FillPattern::Grid);
+  CHECK_THROWS_WITH(parse_fill_pattern("honeycomb"),
+                    "unknown fill pattern 'honeycomb', expected rectilinear, grid or concentric");
+}

@@ -1,0 +1,39 @@
+#pragma once
+// FDM toolpaths for every layer: perimeters, solid and sparse infill, skirt, in print order.
+// Option names follow PrusaSlicer's (apps/ maps --perimeters etc. onto these fields).
+#include "core/print_path.hpp"
+#include "toolpath/infill.hpp"
+#include "toolpath/polygon_set.hpp"
+
+namespace mlslice {
+
+struct FdmToolpathSettings {
+  int perimeters = 2;
+  double extrusion_width = 0.45;  // mm
+  bool external_perimeters_first = false;
+  FillPattern fill_pattern = FillPattern::Rectilinear;
+  double fill_density = 0.2;  // 0..1
+  double fill_angle = 45.0;   // degrees
+  int top_solid_layers = 3;
+  int bottom_solid_layers = 3;
+  double infill_overlap = 0.25;  // of the width: infill reaches into the innermost perimeter
+  int skirts = 1;
+  double skirt_distance = 6.0;  // mm from the first layer's outline
+  unsigned threads = 0;
+};
+
+struct FdmLayerInput {
+  double z = 0.0;       // top of the layer on the bed
+  double height = 0.2;  // thickness
+  ExPolygons region;    // in bed coordinates
+};
+
+struct FdmStats {
+  double thin_area = 0.0;  // mm², summed over layers: too narrow for one perimeter
+  int thin_layers = 0;
+};
+
+std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& layers,
+                                           const FdmToolpathSettings& settings, FdmStats* stats = nullptr);
+
+}  // namespace mlslice

@@ -1,0 +1,38 @@
+#pragma once
+// Infill of a region: rectilinear (one direction, alternating per layer), grid (both
+// directions every layer) and concentric (inward offsets), at a density in (0, 1].
+#include <string>
+
+#include "toolpath/polygon_set.hpp"
+
+namespace mlslice {
+
+enum class FillPattern { Rectilinear, Grid, Concentric };
+FillPattern parse_fill_pattern(const std::string& name);  // throws std::invalid_argument
+const char* to_string(FillPattern p);
+
+struct InfillParams {
+  FillPattern pattern = FillPattern::Rectilinear;
+  double density = 0.2;     // 1 = solid: line spacing equals the width
+  double angle_deg = 45.0;  // of layer 0; rectilinear turns 90° every layer
+  double width = 0.45;
+  int layer = 0;
+  bool connect = true;  // join neighbouring lines with a connector that stays inside
+};
+
+// Centre lines of the fill. Lines lie on a grid fixed in bed coordinates (the same on every
+// layer), clipped to `area`; closed loops (concentric) repeat their first point.
+std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& params);
+
+// Parallel lines at `spacing`, angle `angle_deg`, through the grid point origin + k·spacing,
+// clipped to `area`.
+std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, double angle_deg);
+
+// Joins lines end to start where the connector is shorter than `max_gap` and stays inside
+// `area`, reversing lines as needed (a zig-zag); returns the joined polylines.
+std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap);
+
+// Whether the segment a-b stays inside the region (crosses no boundary, midpoint inside).
+bool segment_inside(const ExPolygons& area, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+}  // namespace mlslice

@@ -1,0 +1,36 @@
+#include "toolpath/perimeters.hpp"
+
+#include <cmath>
+
+#include "toolpath/polygon_ops.hpp"
+
+namespace mlslice {
+
+Perimeters make_perimeters(const ExPolygons& region, int count, double width) {
+  Perimeters out;
+  ExPolygons current = region;  // the area still to fill
+  for (int i = 0; i < count && !current.empty(); ++i) {
+    const ExPolygons centre = offset(current, -0.5 * width, JoinType::Miter);
+    if (i == 0) {
+      // What the first centre line cannot reach: the region minus the centre line's area
+      // grown back by half a width. Reported when it is more than a sliver.
+      const ExPolygons reached = offset(centre, 0.5 * width, JoinType::Round);
+      const ExPolygons lost = opening(difference(region, reached), 0.25 * width);
+      for (const ExPolygon& e : lost) {
+        out.thin_area += area(e);
+        Eigen::Vector2d c = Eigen::Vector2d::Zero();
+        for (const auto& p : e.outer) c += p;
+        out.thin_at.push_back(c / static_cast<double>(e.outer.size()));
+      }
+    }
+    for (const ExPolygon& e : centre) {
+      out.loops.push_back({e.outer, i, false});
+      for (const Polygon& h : e.holes) out.loops.push_back({h, i, true});
+    }
+    current = offset(centre, -0.5 * width, JoinType::Miter);
+  }
+  out.inner = current;
+  return out;
+}
+
+}  // namespace mlslice
