@@ -178,8 +178,9 @@ int run_slice(const Args& args) {
   std::vector<double> print_top, print_height;
   std::vector<double> heights;
   if (gcode) {
-    for (double bottom = 0.0; z0 + bottom < zmax;) {
+    for (double bottom = 0.0;;) {
       const double hk = print_top.empty() ? fdm.first_layer_height : layer_height;
+      if (!(z0 + bottom + 0.5 * hk < zmax)) break;  // the plane must cut the part
       heights.push_back(z0 + bottom + 0.5 * hk);
       print_top.push_back(bottom + hk);
       print_height.push_back(hk);

@@ -7,6 +7,15 @@
 
 namespace mlslice {
 
+namespace {
+// The correction fades out as the linear model of the normals explains less (R²) than
+// kFitFull, and is off below kFitZero. Measured: a step in the normals (a sharp edge)
+// under the Gaussian window is explained ~64 % at its centre; noisy smooth samples stay
+// mostly above 0.75; with 0.6-0.75 the boxes' contours keep the zero set's extent while the
+// smooth fixtures keep the full correction (tests/core/bias_correction_test.cpp).
+constexpr double kFitZero = 0.6, kFitFull = 0.75;
+}  // namespace
+
 BiasEstimate mls_bias(const MlsSurface& surface, const Eigen::Vector3d& x, double max_offset_factor) {
   BiasEstimate b;
   const MlsSample e = surface.evaluate(x, MlsOrder::Gradient);
@@ -26,6 +35,7 @@ BiasEstimate mls_bias(const MlsSurface& surface, const Eigen::Vector3d& x, doubl
   double W = 0.0;
   Eigen::Vector2d su = Eigen::Vector2d::Zero(), st = Eigen::Vector2d::Zero();
   Eigen::Matrix2d suu = Eigen::Matrix2d::Zero(), stu = Eigen::Matrix2d::Zero();
+  double stt = 0.0;
   for (std::uint32_t i : nb) {
     const Eigen::Vector3d r = pts[i] - x;
     const double th = kc(r.squaredNorm()).theta;
@@ -37,6 +47,7 @@ BiasEstimate mls_bias(const MlsSurface& surface, const Eigen::Vector3d& x, doubl
     st += th * t;
     suu.noalias() += th * u * u.transpose();
     stu.noalias() += th * t * u.transpose();
+    stt += th * t.squaredNorm();
   }
   if (!(W > 0.0)) return b;
   const Eigen::Matrix2d M = suu / W;  // second moments about x
@@ -53,6 +64,15 @@ BiasEstimate mls_bias(const MlsSurface& surface, const Eigen::Vector3d& x, doubl
   // Eq. (2) with n fixed): 0 = w0 + aᵀ⟨u⟩ + ½ tr(S M). The linear term is the tilt of
   // the sample normals' mean against ∇g, which Eq. (3) makes vanish to first order.
   double w0 = -0.5 * (S.cwiseProduct(M)).sum();
+  // Where the normals do not vary linearly, the quadratic model does not hold: next to a
+  // sharp edge the normal field is a step, which a line explains only ~64 % of. The
+  // correction fades out with the explained share R² (kFitFull to kFitZero; on a smooth
+  // surface with good normals R² ≈ 1; with no variation at all, S = 0 and so is w0).
+  const double total = stt / W - mt.squaredNorm();
+  const double explained = (G * Cuu * G.transpose()).trace();
+  b.fit = total > 1e-14 ? std::min(1.0, explained / total) : 1.0;
+  const double r = std::clamp((b.fit - kFitZero) / (kFitFull - kFitZero), 0.0, 1.0);
+  w0 *= r * r * (3.0 - 2.0 * r);
   const double cap = max_offset_factor * surface.h();
   b.status = BiasStatus::Ok;
   if (std::abs(w0) > cap) {

@@ -21,6 +21,7 @@ struct BiasEstimate {
   BiasStatus status = BiasStatus::NoSurface;
   double offset = 0.0;                               // along `normal`, from x to the sampled surface
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // ∇g / |∇g|
+  double fit = 0.0;  // R² of the linear model of the sample normals (the correction fades from 0.75 to 0.6)
 };
 
 // x: a point of the MLS zero set. The offset is clamped to ±max_offset_factor h (at sharp

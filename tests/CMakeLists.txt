@@ -32,6 +32,7 @@ add_executable(mlslice_io_tests
   io/json_writer_test.cpp
   io/point_cloud_normals_test.cpp
   io/read_point_cloud_test.cpp
+  io/write_gcode_test.cpp
   io/write_layers_test.cpp
 )
 target_link_libraries(mlslice_io_tests PRIVATE mlslice_io mlslice_test_main)
@@ -53,11 +54,13 @@ catch_discover_tests(mlslice_toolpath_tests TEST_PREFIX "toolpath: ")
 add_executable(mlslice_cli_tests
   apps/cli_bad_input_test.cpp
   apps/cli_commands_test.cpp
+  apps/cli_gcode_test.cpp
   support/run_command.cpp
 )
 target_link_libraries(mlslice_cli_tests PRIVATE mlslice_core mlslice_test_main)
 target_compile_definitions(mlslice_cli_tests PRIVATE MLSLICE_BINARY="$<TARGET_FILE:mlslice>"
-                                                     MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+                                                     MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                     MLSLICE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(mlslice_cli_tests mlslice)
 catch_discover_tests(mlslice_cli_tests TEST_PREFIX "cli: ")
 

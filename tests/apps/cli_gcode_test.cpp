@@ -1,0 +1,133 @@
+// mlslice slice ... -o part.gcode, run as a user runs it, and read back by an independent
+// G-code parser (printrun's gcoder, tests/apps/check_gcode.py).
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace mlslice::test;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// "key v1 v2 ..." lines of check_gcode.py.
+std::vector<std::string> field(const std::string& report, const std::string& key) {
+  std::istringstream in(report);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream l(line);
+    std::string k;
+    l >> k;
+    if (k != key) continue;
+    std::vector<std::string> v;
+    for (std::string x; l >> x;) v.push_back(x);
+    return v;
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("G-code of a sampled box with a hole, checked by gcoder", "[cli][gcode]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "20000", "-o", d.file("b.ply")}).status == 0);
+  const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--layer-height", "0.3",
+                              "--first-layer-height", "0.25", "--fill-density", "15%"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("G-code: 40 layers") != std::string::npos);
+  const auto g = run_program("/usr/bin/python3", {MLSLICE_TESTS_DIR "/apps/check_gcode.py", d.file("b.gcode")});
+  CAPTURE(g.out, g.err);
+  REQUIRE(g.status == 0);
+  // The box is 12 mm tall: a 0.25 mm first layer, then 0.3 mm layers up to 12.15 mm.
+  CHECK(field(g.out, "layers") == std::vector<std::string>{"40"});
+  const auto zs = field(g.out, "zs");
+  REQUIRE(!zs.empty());
+  std::vector<std::string> expected;
+  std::istringstream zl(zs[0]);
+  std::vector<double> got;
+  for (std::string z; std::getline(zl, z, ',');) got.push_back(std::stod(z));
+  REQUIRE(got.size() == 40);
+  for (std::size_t k = 0; k < got.size(); ++k) CHECK(got[k] == Approx(0.25 + 0.3 * static_cast<double>(k)).margin(1e-3));
+  // gcoder's filament (which includes the start template's 57 mm prime line) within 1 %.
+  const double filament = std::stod(field(g.out, "filament").at(0)), footer = std::stod(field(g.out, "footer").at(0));
+  CHECK(footer > 0);
+  CHECK(std::abs(filament - footer) < 0.01 * footer);
+  // Every extruding move on the default 200 x 200 bed, the part centred.
+  const auto x = field(g.out, "x"), y = field(g.out, "y");
+  CHECK(std::stod(x.at(0)) >= 0.0);
+  CHECK(std::stod(x.at(1)) <= 200.0);
+  CHECK(std::stod(y.at(0)) >= 0.0);
+  CHECK(std::stod(y.at(1)) <= 200.0);
+  CHECK(std::stod(field(g.out, "z").at(1)) == Approx(11.95).margin(1e-3));
+}
+
+TEST_CASE("G-code output is byte-identical for any thread count, density as 20% or 0.2", "[cli][gcode]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("1.gcode"), "--threads", "1", "--layer-height", "0.3",
+                       "--fill-density", "20%"})
+              .status == 0);
+  REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("2.gcode"), "--threads", "2", "--layer-height", "0.3",
+                       "--fill-density", "0.2"})
+              .status == 0);
+  const std::string a = slurp(d.file("1.gcode")), b = slurp(d.file("2.gcode"));
+  // The header lists the settings given, which differ in spelling only: compare from G21 on.
+  CHECK(a.substr(a.find("G21")) == b.substr(b.find("G21")));
+}
+
+TEST_CASE("profiles: PrusaSlicer keys, later files and the command line win", "[cli][gcode][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  spit(d.file("printer.ini"), "# printer\n[print]\nbed_shape = 0x0,250x0,250x210,0x210\ntemperature = 200\n"
+                              "gcode_flavor = klipper\nretract_length = 1.5\n");
+  spit(d.file("material.ini"), "temperature = 240\nbed_temperature = 90\n");
+  const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("p.gcode"), "--layer-height", "0.3", "--load",
+                              d.file("printer.ini"), "--load", d.file("material.ini"), "--bed-temperature", "100"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const std::string g = slurp(d.file("p.gcode"));
+  CHECK(g.find("M109 S240") != std::string::npos);  // material.ini over printer.ini
+  CHECK(g.find("M190 S100") != std::string::npos);  // the command line over both
+  CHECK(g.find("SET_PRINT_STATS_INFO") != std::string::npos);
+  CHECK(g.find("G1 E-1.5") != std::string::npos);
+  CHECK(g.find("G1 X0 Y210") != std::string::npos);  // parked at the bed's back edge
+}
+
+TEST_CASE("G-code bad input: each a one-line error naming the cause, no file written", "[cli][gcode][bad]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  spit(d.file("bad.ini"), "temperature = 210\nfill_densty = 30%\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string error;
+  };
+  const std::vector<Case> cases = {
+      {{"--bed-shape", "0x0,20x0,20x20,0x20"},
+       "error: " + d.file("b.ply") + ": the part (30.2 x 24.6 mm) placed at 10.0,10.0 does not fit the bed (20.0 x 20.0 mm)\n"},
+      {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty'\n"},
+      {{"--fill-density", "120%"}, "error: --fill-density: expected 0-100% or 0-1, got '120%'\n"},
+      {{"--fill-pattern", "gyroid"}, "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric\n"},
+      {{"--gcode-flavor", "sailfish"}, "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper\n"},
+      {{"--start-gcode", d.file("missing.gcode")}, "error: " + d.file("missing.gcode") + ": cannot open the --start-gcode file\n"},
+      {{"--layer-height", "0.5"}, "error: --layer-height / --first-layer-height: at most the nozzle diameter (0.400000 mm)\n"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"slice", d.file("b.ply"), "-o", d.file("out.gcode")};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto r = run_mlslice(args);
+    CAPTURE(c.args);
+    CHECK(r.status == 1);
+    CHECK(r.err == c.error);
+    CHECK(slurp(d.file("out.gcode")).empty());
+  }
+}
