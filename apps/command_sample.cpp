@@ -2,17 +2,19 @@
 #include <iostream>
 
 #include "apps/command_line.hpp"
+#include "core/analytic_mesh.hpp"
 #include "core/analytic_shape.hpp"
 #include "core/input_error.hpp"
 #include "io/point_format.hpp"
 #include "io/write_point_cloud.hpp"
+#include "io/write_stl.hpp"
 
 namespace mlslice {
 
 namespace po = boost::program_options;
 
 int run_sample(const Args& args) {
-  std::string shape_arg, output, format_arg;
+  std::string shape_arg, output, format_arg, mesh;
   std::size_t n = 20000;
   double noise = 0.0;
   std::uint64_t seed = 1;
@@ -26,6 +28,7 @@ int run_sample(const Args& args) {
       "seed", po::value(&seed)->default_value(1), "random seed (same seed, same file)")(
       "no-normals", po::bool_switch(&no_normals), "write points only")(
       "float", po::bool_switch(&single), "PLY: write float32 instead of float64 (half the size)")(
+      "mesh", po::value(&mesh), "also write the exact shape as a binary STL (sphere, torus-flat, box, box-hole)")(
       "list", po::bool_switch(&list), "list the shapes and exit");
   po::positional_options_description positional;
   positional.add("shape", 1);
@@ -45,9 +48,19 @@ int run_sample(const Args& args) {
     return 0;
   }
   if (shape_arg.empty()) throw po::error("missing SHAPE (see mlslice sample --list)");
-  if (output.empty()) throw po::error("missing --output FILE");
   const auto kind = parse_shape_kind(shape_arg);
   if (!kind) throw InputError("unknown shape '" + shape_arg + "', expected one of mlslice sample --list");
+  if (!mesh.empty()) {
+    TriangleMesh m;
+    try {
+      m = mesh_shape(*kind, 256);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--mesh: " + std::string(e.what()));
+    }
+    write_stl(mesh, m);
+    if (output.empty()) return 0;
+  }
+  if (output.empty()) throw po::error("missing --output FILE");
   if (n < 1 || n > 100000000) throw InputError("--points: " + std::to_string(n) + ", expected 1 to 100000000");
   if (!(noise >= 0)) throw InputError("--noise: expected a non-negative number of mm");
   PointFormat format;

@@ -1,6 +1,7 @@
 # core/: the MLS surface and the Morse analysis. Eigen and the standard library only;
 # the layering test in tests/ fails if anything here includes CGAL, Clipper, io/ or toolpath/.
 add_library(mlslice_core
+  analytic_mesh.cpp
   analytic_shape.cpp
   bias_correction.cpp
   contour_march.cpp

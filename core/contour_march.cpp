@@ -132,6 +132,18 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
     c.status = ContourStatus::Open;
     c.points.assign(backward.rbegin(), backward.rend());
     c.points.insert(c.points.end(), forward.begin(), forward.end());
+    // The two ends met across a gap of the zero set (measured at the box-with-hole's
+    // vertical edges with 100k samples: the MLS contour bulges ~h out at a convex corner and
+    // breaks there, ends 0.28 mm = 1 h apart): a piece whose own ends are within
+    // max_gap_factor h, and that is much longer than the gap, is closed by the chord, the
+    // sub-contours merged as in the paper's Figure 5.
+    const double gap = c.points.size() > 2 ? (c.points.front() - c.points.back()).norm() : INFINITY;
+    double len = 0.0;
+    for (std::size_t i = 1; i < c.points.size(); ++i) len += (c.points[i] - c.points[i - 1]).norm();
+    if (gap < options.max_gap_factor * surface.h() && len > 10.0 * gap) {
+      c.status = ContourStatus::Closed;
+      c.gap = gap;
+    }
   }
   for (std::size_t i = 1; i < c.points.size(); ++i) c.length += (c.points[i] - c.points[i - 1]).norm();
   if (c.status == ContourStatus::Closed && c.points.size() > 1) c.length += (c.points.front() - c.points.back()).norm();

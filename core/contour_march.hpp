@@ -21,6 +21,7 @@ struct MarchOptions {
   double chord_tol = 0.005;      // mm: chord error bound, also the floor on vertex spacing
   double max_step_factor = 0.5;  // longest step, relative to h
   std::size_t max_points = 2000000;
+  double max_gap_factor = 2.0;  // an open piece whose ends are closer than this x h is closed
 };
 
 enum class PlanePointStatus { Ok, NoSurface, Tangent };
@@ -42,6 +43,7 @@ struct Contour {
   ContourStatus status = ContourStatus::Failed;
   std::vector<Eigen::Vector3d> points;  // closed: first point not repeated
   double length = 0.0;
+  double gap = 0.0;  // > 0: closed across a gap of the zero set this long (mm)
 };
 
 // Marches from `seed` (a point near plane ∩ surface) forward until the loop closes; if it

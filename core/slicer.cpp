@@ -136,7 +136,10 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     std::vector<std::pair<double, std::uint32_t>> near;
     for (std::uint32_t i = 0; i < cloud.size(); ++i) {
       const double d = std::abs(f(cloud.points[i]) - zs);
-      if (d < 0.5 * h) near.emplace_back(d, i);
+      // Samples on a face parallel to the plane seed nothing on it (there the plane meets
+      // no surface): only samples whose normal is more than ~45° from the plane's are
+      // tried (measured: 30k face samples made a recovery take 3 s at 100k points).
+      if (d < 0.5 * h && std::abs(cloud.normals[i].dot(f.d)) < 0.7) near.emplace_back(d, i);
     }
     std::sort(near.begin(), near.end());
     std::vector<Eigen::Vector3d> more = seeds;

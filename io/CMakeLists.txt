@@ -19,6 +19,7 @@ add_library(mlslice_io
   write_layers.cpp
   text_records.cpp
   write_point_cloud.cpp
+  write_stl.cpp
 )
 target_include_directories(mlslice_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mlslice_io PUBLIC mlslice_core PRIVATE CGAL::CGAL TBB::tbb)

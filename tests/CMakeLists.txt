@@ -7,6 +7,7 @@ target_include_directories(mlslice_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} 
 
 # core/: pure maths, no files.
 add_executable(mlslice_core_tests
+  core/analytic_mesh_test.cpp
   core/analytic_shape_test.cpp
   core/bias_correction_test.cpp
   core/contour_march_test.cpp

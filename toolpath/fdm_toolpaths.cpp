@@ -38,12 +38,13 @@ Polygon convex_hull(std::vector<Eigen::Vector2d> pts) {
   return h;
 }
 
-void add_fill(std::vector<ExtrusionPath>& out, const ExPolygons& area, PathRole role, const InfillParams& params) {
+void add_fill(std::vector<ExtrusionPath>& out, const ExPolygons& area, PathRole role, const InfillParams& params,
+              double width) {
   for (Polyline& l : fill_region(area, params)) {
     if (l.size() < 2) continue;
     ExtrusionPath p;
     p.role = role;
-    p.width = params.width;
+    p.width = width;
     p.points = std::move(l);
     out.push_back(std::move(p));
   }
@@ -53,9 +54,9 @@ void add_fill(std::vector<ExtrusionPath>& out, const ExPolygons& area, PathRole 
 std::vector<ExtrusionPath> island_paths(const ExPolygon& island, const SolidMask& mask, int layer,
                                         const FdmToolpathSettings& s, Eigen::Vector2d& position, PrintLayer& out,
                                         double& thin_area) {
-  const double w = s.extrusion_width;
+  const double w = s.extrusion_width, sp = bead_spacing(w, out.height);
   const ExPolygons region{island};
-  const Perimeters per = make_perimeters(region, s.perimeters, w);
+  const Perimeters per = make_perimeters(region, s.perimeters, w, sp);
   thin_area += per.thin_area;
   if (per.thin_area > 0.0) {
     for (const Eigen::Vector2d& at : per.thin_at) {
@@ -86,16 +87,16 @@ std::vector<ExtrusionPath> island_paths(const ExPolygon& island, const SolidMask
   }
   // Infill: the inner area (grown by the overlap) split into solid, top solid and sparse.
   if (!per.inner.empty()) {
-    const ExPolygons centre = offset(per.inner, -0.5 * w + s.infill_overlap * w, JoinType::Miter);
+    const ExPolygons centre = offset(per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
     const ExPolygons top = intersection(centre, offset(mask.top_surface, w, JoinType::Miter));
     const ExPolygons solid = difference(intersection(centre, mask.solid), top);
     const ExPolygons sparse = difference(difference(centre, top), solid);
     std::vector<ExtrusionPath> fill;
-    InfillParams sp{s.fill_pattern, s.fill_density, s.fill_angle, w, layer, true};
-    add_fill(fill, sparse, PathRole::InternalInfill, sp);
-    InfillParams so{FillPattern::Rectilinear, 1.0, s.fill_angle, w, layer, true};
-    add_fill(fill, solid, PathRole::SolidInfill, so);
-    add_fill(fill, top, PathRole::TopSolidInfill, so);
+    const InfillParams sparse_params{s.fill_pattern, s.fill_density, s.fill_angle, sp, layer, true};
+    add_fill(fill, sparse, PathRole::InternalInfill, sparse_params, w);
+    const InfillParams solid_params{FillPattern::Rectilinear, 1.0, s.fill_angle, sp, layer, true};
+    add_fill(fill, solid, PathRole::SolidInfill, solid_params, w);
+    add_fill(fill, top, PathRole::TopSolidInfill, solid_params, w);
     // Sparse first, then solid, then the top surface last (its look matters most).
     for (PathRole role : {PathRole::InternalInfill, PathRole::SolidInfill, PathRole::TopSolidInfill}) {
       std::vector<ExtrusionPath> group;

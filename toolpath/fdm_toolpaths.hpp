@@ -16,7 +16,7 @@ struct FdmToolpathSettings {
   double fill_angle = 45.0;   // degrees
   int top_solid_layers = 3;
   int bottom_solid_layers = 3;
-  double infill_overlap = 0.25;  // of the width: infill reaches into the innermost perimeter
+  double infill_overlap = 0.25;  // of the bead spacing: infill reaches into the innermost perimeter
   int skirts = 1;
   double skirt_distance = 6.0;  // mm from the first layer's outline
   unsigned threads = 0;

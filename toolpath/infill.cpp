@@ -134,7 +134,7 @@ std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& p)
   std::vector<Polyline> out;
   switch (p.pattern) {
     case FillPattern::Rectilinear: {
-      const double spacing = p.width / density;
+      const double spacing = p.spacing / density;
       const double angle = p.angle_deg + (p.layer % 2 ? 90.0 : 0.0);
       auto lines = parallel_lines(area, spacing, angle);
       out = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
@@ -142,7 +142,7 @@ std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& p)
     }
     case FillPattern::Grid: {
       // Both directions on every layer at twice the spacing: the same material per area.
-      const double spacing = 2.0 * p.width / density;
+      const double spacing = 2.0 * p.spacing / density;
       for (double angle : {p.angle_deg, p.angle_deg + 90.0}) {
         auto lines = parallel_lines(area, spacing, angle);
         auto joined = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
@@ -151,7 +151,7 @@ std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& p)
       break;
     }
     case FillPattern::Concentric: {
-      const double spacing = p.width / density;
+      const double spacing = p.spacing / density;
       ExPolygons ring = offset(area, 0.0);
       for (int guard = 0; !ring.empty() && guard < 100000; ++guard) {
         for (const Polygon& b : boundaries(ring)) {

@@ -13,9 +13,9 @@ const char* to_string(FillPattern p);
 
 struct InfillParams {
   FillPattern pattern = FillPattern::Rectilinear;
-  double density = 0.2;     // 1 = solid: line spacing equals the width
+  double density = 0.2;     // 1 = solid: lines `spacing` apart
   double angle_deg = 45.0;  // of layer 0; rectilinear turns 90° every layer
-  double width = 0.45;
+  double spacing = 0.45;    // centre-line spacing of solid fill (the bead spacing)
   int layer = 0;
   bool connect = true;  // join neighbouring lines with a connector that stays inside
 };

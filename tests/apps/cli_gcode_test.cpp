@@ -57,7 +57,8 @@ TEST_CASE("G-code of a sampled box with a hole, checked by gcoder", "[cli][gcode
   std::vector<double> got;
   for (std::string z; std::getline(zl, z, ',');) got.push_back(std::stod(z));
   REQUIRE(got.size() == 40);
-  for (std::size_t k = 0; k < got.size(); ++k) CHECK(got[k] == Approx(0.25 + 0.3 * static_cast<double>(k)).margin(1e-3));
+  for (std::size_t k = 0; k < got.size(); ++k)
+    CHECK(got[k] == Approx(0.25 + 0.3 * static_cast<double>(k)).margin(1e-3));
   // gcoder's filament (which includes the start template's 57 mm prime line) within 1 %.
   const double filament = std::stod(field(g.out, "filament").at(0)), footer = std::stod(field(g.out, "footer").at(0));
   CHECK(footer > 0);
@@ -88,8 +89,9 @@ TEST_CASE("G-code output is byte-identical for any thread count, density as 20% 
 TEST_CASE("profiles: PrusaSlicer keys, later files and the command line win", "[cli][gcode][profile]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
-  spit(d.file("printer.ini"), "# printer\n[print]\nbed_shape = 0x0,250x0,250x210,0x210\ntemperature = 200\n"
-                              "gcode_flavor = klipper\nretract_length = 1.5\n");
+  spit(d.file("printer.ini"),
+       "# printer\n[print]\nbed_shape = 0x0,250x0,250x210,0x210\ntemperature = 200\n"
+       "gcode_flavor = klipper\nretract_length = 1.5\n");
   spit(d.file("material.ini"), "temperature = 240\nbed_temperature = 90\n");
   const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("p.gcode"), "--layer-height", "0.3", "--load",
                               d.file("printer.ini"), "--load", d.file("material.ini"), "--bed-temperature", "100"});
@@ -113,13 +115,17 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
   };
   const std::vector<Case> cases = {
       {{"--bed-shape", "0x0,20x0,20x20,0x20"},
-       "error: " + d.file("b.ply") + ": the part (30.2 x 24.6 mm) placed at 10.0,10.0 does not fit the bed (20.0 x 20.0 mm)\n"},
+       "error: " + d.file("b.ply") +
+           ": the part (30.2 x 24.6 mm) placed at 10.0,10.0 does not fit the bed (20.0 x 20.0 mm)\n"},
       {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty'\n"},
       {{"--fill-density", "120%"}, "error: --fill-density: expected 0-100% or 0-1, got '120%'\n"},
-      {{"--fill-pattern", "gyroid"}, "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric\n"},
+      {{"--fill-pattern", "gyroid"},
+       "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric\n"},
       {{"--gcode-flavor", "sailfish"}, "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper\n"},
-      {{"--start-gcode", d.file("missing.gcode")}, "error: " + d.file("missing.gcode") + ": cannot open the --start-gcode file\n"},
-      {{"--layer-height", "0.5"}, "error: --layer-height / --first-layer-height: at most the nozzle diameter (0.400000 mm)\n"},
+      {{"--start-gcode", d.file("missing.gcode")},
+       "error: " + d.file("missing.gcode") + ": cannot open the --start-gcode file\n"},
+      {{"--layer-height", "0.5"},
+       "error: --layer-height / --first-layer-height: at most the nozzle diameter (0.400000 mm)\n"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"slice", d.file("b.ply"), "-o", d.file("out.gcode")};

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "toolpath/perimeters.hpp"
 #include "toolpath/polygon_ops.hpp"
 
 using namespace mlslice;
@@ -28,11 +29,12 @@ TEST_CASE("box with a hole: paths inside the part, solid bottom and top, skirt",
   s.fill_density = 0.2;
   const auto layers = plan_fdm_toolpaths(in, s);
   REQUIRE(layers.size() == 12);
-  const double w = s.extrusion_width;
+  const double w = s.extrusion_width, sp = bead_spacing(w, 0.2);
   // The bead's edge within the contour: centre lines at least w/2 inside (to Clipper's grid).
   const ExPolygons centre_ok = offset(ring, -0.5 * w + 1e-5);
   // Infill inside the inner boundary of the perimeters, grown by the overlap.
-  const ExPolygons infill_ok = offset(ring, -(s.perimeters * w) - 0.5 * w + s.infill_overlap * w + 1e-5);
+  const double inner_inset = 0.5 * w + (s.perimeters - 0.5) * sp;
+  const ExPolygons infill_ok = offset(ring, -inner_inset - 0.5 * sp + s.infill_overlap * sp + 1e-5);
   for (std::size_t k = 0; k < layers.size(); ++k) {
     CAPTURE(k);
     double solid_len = 0, sparse_len = 0;
@@ -58,9 +60,9 @@ TEST_CASE("box with a hole: paths inside the part, solid bottom and top, skirt",
     const bool solid = k < 3 || k >= 9;
     if (solid) {
       CHECK(sparse_len == 0.0);
-      // 100 %: the inner area over one width, within the ends' losses.
-      const double inner = std::pow(20 - 4 * w, 2) - std::pow(6 + 4 * w, 2);
-      CHECK(solid_len == Approx(inner / w).epsilon(0.06));
+      // 100 %: the inner area over one bead spacing, within the ends' losses.
+      const double inner = std::pow(20 - 2 * inner_inset, 2) - std::pow(6 + 2 * inner_inset, 2);
+      CHECK(solid_len == Approx(inner / sp).epsilon(0.06));
     } else {
       CHECK(solid_len == 0.0);
       CHECK(sparse_len > 0.0);

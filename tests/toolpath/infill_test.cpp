@@ -25,7 +25,7 @@ TEST_CASE("rectilinear lines lie inside the region at the set spacing", "[toolpa
   const double w = 0.45, density = GENERATE(0.2, 0.5, 1.0);
   InfillParams p;
   p.density = density;
-  p.width = w;
+  p.spacing = w;
   p.connect = false;
   const auto lines = fill_region(ring, p);
   REQUIRE(!lines.empty());
