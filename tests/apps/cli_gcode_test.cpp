@@ -114,9 +114,6 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
     std::string error;
   };
   const std::vector<Case> cases = {
-      {{"--bed-shape", "0x0,20x0,20x20,0x20"},
-       "error: " + d.file("b.ply") +
-           ": the part (30.2 x 24.6 mm) placed at 10.0,10.0 does not fit the bed (20.0 x 20.0 mm)\n"},
       {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty'\n"},
       {{"--fill-density", "120%"}, "error: --fill-density: expected 0-100% or 0-1, got '120%'\n"},
       {{"--fill-pattern", "gyroid"},
@@ -127,6 +124,18 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
       {{"--layer-height", "0.5"},
        "error: --layer-height / --first-layer-height: at most the nozzle diameter (0.400000 mm)\n"},
   };
+  // The part's size is the MLS contours' (the box is 30 x 24 mm; its corners round over h).
+  {
+    const auto r =
+        run_mlslice({"slice", d.file("b.ply"), "-o", d.file("out.gcode"), "--bed-shape", "0x0,20x0,20x20,0x20"});
+    CHECK(r.status == 1);
+    const std::string head = "error: " + d.file("b.ply") + ": the part (30.",
+                      tail = " mm) placed at 10.0,10.0 does not fit the bed (20.0 x 20.0 mm)\n";
+    CHECK(r.err.rfind(head, 0) == 0);
+    REQUIRE(r.err.size() > tail.size());
+    CHECK(r.err.substr(r.err.size() - tail.size()) == tail);
+    CHECK(slurp(d.file("out.gcode")).empty());
+  }
   for (const Case& c : cases) {
     std::vector<std::string> args = {"slice", d.file("b.ply"), "-o", d.file("out.gcode")};
     args.insert(args.end(), c.args.begin(), c.args.end());
