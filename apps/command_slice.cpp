@@ -189,6 +189,8 @@ int run_slice(const Args& args) {
   } else {
     heights = !explicit_planes.empty() ? explicit_planes : layer_heights(zmin, zmax, layer_height, z0);
   }
+  std::vector<std::size_t> preview;  // checked before the slicing, which takes the time
+  if (!fdm.preview_layers.empty()) preview = parse_preview_layers(fdm.preview_layers, heights.size());
   SliceOptions so;
   so.march.chord_tol = chord_tol;
   so.bias_correction = !no_bias_correction;
@@ -246,11 +248,6 @@ int run_slice(const Args& args) {
     for (const PrintLayer& l : print)
       for (const std::string& w : l.warnings) std::cerr << "warning: " << w << "\n";
     if (slivers > 0) std::cerr << "warning: " << slivers << " sliver(s) smaller than the extrusion width dropped\n";
-  }
-  std::vector<std::size_t> preview;
-  if (!fdm.preview_layers.empty()) {
-    if (!gcode) throw InputError("--preview-layers: only with a .gcode output (it previews the toolpaths)");
-    preview = parse_preview_layers(fdm.preview_layers, print.size());
   }
   for (const std::string& o : outputs) {
     const std::string ext = std::filesystem::path(o).extension().string();

@@ -72,6 +72,25 @@ TEST_CASE("G-code of a sampled box with a hole, checked by gcoder", "[cli][gcode
   CHECK(std::stod(field(g.out, "z").at(1)) == Approx(11.95).margin(1e-3));
 }
 
+TEST_CASE("--preview-layers writes an SVG of those layers' toolpaths", "[cli][gcode]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "-o", d.file("p.svg"),
+                              "--layer-height", "0.3", "--preview-layers", "1,20"});
+  REQUIRE(r.status == 0);
+  const std::string svg = slurp(d.file("p.svg"));
+  CHECK(svg.find("<svg") == 0);
+  CHECK(svg.find("layer 1, z = 0.200 mm") != std::string::npos);
+  CHECK(svg.find("layer 20, z = 5.900 mm") != std::string::npos);
+  CHECK(svg.find("<title>Skirt</title>") != std::string::npos);
+  CHECK(svg.find("<title>External perimeter</title>") != std::string::npos);
+  const auto bad = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "-o", d.file("q.svg"),
+                                "--layer-height", "0.3", "--preview-layers", "1,99"});
+  CHECK(bad.status == 1);
+  CHECK(bad.err == "error: --preview-layers: layer 99 is not between 1 and 40\n");
+  CHECK(slurp(d.file("q.svg")).empty());
+}
+
 TEST_CASE("G-code output is byte-identical for any thread count, density as 20% or 0.2", "[cli][gcode]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);

@@ -4,6 +4,7 @@
 #include "core/slicer.hpp"
 
 #include <catch2/catch.hpp>
+#include <cstdio>
 
 #include "support/exact_slices.hpp"
 #include "support/fixtures.hpp"
@@ -103,7 +104,10 @@ TEST_CASE("sharp-edged shapes: a layer whose count differs from ζ(z) is never s
       for (const auto& p : c.points) REQUIRE(s.shape->distance(Eigen::Vector3d(p.x(), p.y(), l.z_sliced)) < 0.02 + s.h);
     }
   }
-  CHECK(mismatches <= layers.size() / 10);  // measured: 1 of 53 (box), 0 of 53 (box with hole)
+  std::printf("%s: %zu of %zu layers mismatched\n", shape_name(kind).c_str(), mismatches, layers.size());
+  // Measured 0 of 50 on both since open pieces whose ends meet across the corner gap are
+  // closed (docs/slicing.md); before that 1 of 53 on the box.
+  CHECK(mismatches == 0);
 }
 
 TEST_CASE("layer heights sit at the middle of each layer", "[slice]") {
