@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "apps/command_line.hpp"
+#include "io/layer_file_stats.hpp"
 #include "io/read_layers.hpp"
 
 namespace mlslice {
@@ -50,12 +51,23 @@ int run_inspect(const Args& args) {
   if (!f.layers.empty())
     std::cout << "bbox [" << lo.x() << ", " << lo.y() << ", " << lo.z() << "] .. [" << hi.x() << ", " << hi.y() << ", "
               << hi.z() << "] mm\n";
-  if (per_layer)
-    for (const FileLayer& l : f.layers) {
-      std::size_t n = 0;
-      for (const FilePolyline& p : l.polylines) n += p.points.size();
-      std::cout << "z " << l.z << ": " << l.polylines.size() << " polylines, " << n << " points\n";
-    }
+  double scan = 0, jump = 0;
+  for (const FileLayer& l : f.layers) {
+    const LayerScanStats st = layer_scan_stats(l);
+    scan += st.scan_length;
+    jump += st.jump_length;
+    if (!per_layer) continue;
+    std::size_t n = 0;
+    for (const FilePolyline& p : l.polylines) n += p.points.size();
+    std::cout << "z " << l.z << ": " << l.polylines.size() << " polylines, " << n << " points";
+    if (st.hatches > 0)
+      std::cout << ", " << st.hatches << " hatches, scan " << std::fixed << std::setprecision(3) << st.scan_length
+                << " mm, jump " << st.jump_length << " mm, spacing " << st.spacing << " mm, scan x spacing / area "
+                << st.fill_ratio << std::defaultfloat << std::setprecision(6);
+    std::cout << "\n";
+  }
+  if (hatches > 0)
+    std::cout << "hatches: scan " << std::fixed << std::setprecision(3) << scan << " mm, jump " << jump << " mm\n";
   return 0;
 }
 

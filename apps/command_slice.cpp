@@ -10,12 +10,15 @@
 #include "apps/input_options.hpp"
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
+#include "core/parallel_for.hpp"
 #include "core/slicer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 #include "io/write_gcode.hpp"
 #include "io/write_layers.hpp"
+#include "io/write_png_layers.hpp"
 #include "io/write_toolpath_svg.hpp"
+#include "toolpath/hatching.hpp"
 #include "toolpath/layer_regions.hpp"
 
 namespace mlslice {
@@ -111,6 +114,28 @@ int run_slice(const Args& args) {
                         "INI profile (repeatable; later files win, the command line wins over all)");
   FdmOptions fdm;
   options.add(fdm_options_description(fdm));
+  HatchSettings hatch;
+  std::string hatch_pattern = "lines", scan_order = "contours-first", png_dir;
+  double pixel_size = 0.05;
+  po::options_description sls("SLS/SLM/SLA options (CLI hatches, PNG layers; docs/sls.md)");
+  sls.add_options()("contour-offset", po::value(&hatch.contour_offset)->default_value(0.0),
+                    "beam compensation: contours moved inward, mm (half the spot size)")(
+      "contours", po::value(&hatch.contours)->default_value(0), "extra contour passes inside the first")(
+      "contour-spacing", po::value(&hatch.contour_spacing)->default_value(0.1), "mm between contour passes")(
+      "hatch-spacing", po::value(&hatch.hatch_spacing)->default_value(0.0), "mm between hatch vectors (0: none)")(
+      "hatch-angle", po::value(&hatch.hatch_angle)->default_value(0.0), "degrees, first layer")(
+      "hatch-rotation", po::value(&hatch.hatch_rotation)->default_value(67.0), "degrees added per layer")(
+      "hatch-offset", po::value(&hatch.hatch_offset)->default_value(0.0), "mm from the innermost contour")(
+      "hatch-pattern", po::value(&hatch_pattern)->default_value("lines"), "lines, stripes or checkerboard")(
+      "stripe-width", po::value(&hatch.stripe_width)->default_value(5.0), "mm (stripes)")(
+      "stripe-overlap", po::value(&hatch.stripe_overlap)->default_value(0.1), "mm (stripes)")(
+      "island-size", po::value(&hatch.island_size)->default_value(5.0), "mm (checkerboard)")(
+      "island-overlap", po::value(&hatch.island_overlap)->default_value(0.1), "mm (checkerboard)")(
+      "island-seed", po::value(&hatch.seed)->default_value(1), "seed of the islands' shuffled order")(
+      "scan-order", po::value(&scan_order)->default_value("contours-first"), "contours-first or hatches-first")(
+      "png-layers", po::value(&png_dir), "write one 8-bit PNG per layer into this folder (resin/DLP)")(
+      "pixel-size", po::value(&pixel_size)->default_value(0.05), "mm per pixel of --png-layers");
+  options.add(sls);
   po::positional_options_description positional;
   positional.add("input", 1);
   po::variables_map vm;
@@ -134,6 +159,22 @@ int run_slice(const Args& args) {
   }
   std::vector<double> explicit_planes;
   if (!planes.empty()) explicit_planes = parse_planes(planes);
+  try {
+    hatch.pattern = parse_hatch_pattern(hatch_pattern);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  if (scan_order != "contours-first" && scan_order != "hatches-first")
+    throw InputError("--scan-order: '" + scan_order + "', expected contours-first or hatches-first");
+  hatch.hatches_first = scan_order == "hatches-first";
+  if (hatch.contour_offset < 0 || hatch.contours < 0 || hatch.hatch_spacing < 0 || hatch.hatch_offset < 0)
+    throw InputError("--contour-offset, --contours, --hatch-spacing, --hatch-offset: expected 0 or more");
+  if (hatch.contours > 0 && !(hatch.contour_spacing > 0))
+    throw InputError("--contour-spacing: expected a positive number of mm");
+  if (!(hatch.stripe_width > 0) || !(hatch.island_size > 0) || hatch.stripe_overlap < 0 || hatch.island_overlap < 0)
+    throw InputError("--stripe-width, --island-size: expected positive mm; overlaps 0 or more");
+  if (!png_dir.empty() && !(pixel_size > 0)) throw InputError("--pixel-size: expected a positive number of mm");
+  const bool scan_paths = hatch.hatch_spacing > 0 || hatch.contour_offset > 0 || hatch.contours > 0;
   if (gcode) {
     if (!explicit_planes.empty())
       throw InputError("--planes: not with G-code output, whose layers follow --layer-height");
@@ -249,9 +290,35 @@ int run_slice(const Args& args) {
       for (const std::string& w : l.warnings) std::cerr << "warning: " << w << "\n";
     if (slivers > 0) std::cerr << "warning: " << slivers << " sliver(s) smaller than the extrusion width dropped\n";
   }
+  // Powder-bed scan paths: compensated contours and hatches, layer by layer in parallel.
+  std::vector<ScanLayer> scans;
+  if (scan_paths) {
+    scans.resize(layers.size());
+    std::vector<HatchStats> hs(layers.size());
+    parallel_for(layers.size(), threads, [&](std::size_t k) {
+      scans[k] = hatch_layer(layer_regions(layers[k], 0.01).regions, layers[k].z, static_cast<int>(k), hatch, &hs[k]);
+    });
+    const double secs = t.lap();
+    timing.emplace_back("hatching", secs);
+    double scan = 0, jump = 0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < layers.size(); ++k)
+      scan += hs[k].scan_length, jump += hs[k].jump_length, n += scans[k].hatches.size();
+    std::cout << "hatching: " << n << " vectors, scan " << std::fixed << std::setprecision(1) << scan << " mm, jump "
+              << jump << " mm, " << std::setprecision(2) << 1000.0 * secs / std::max<std::size_t>(1, layers.size())
+              << " ms a layer\n"
+              << std::defaultfloat << std::setprecision(6);
+  }
+  if (!png_dir.empty()) {
+    const PixelGrid g = write_png_layers(png_dir, layers, pixel_size);
+    std::cout << "PNG layers: " << layers.size() << " images of " << g.width << " x " << g.height << " pixels ("
+              << pixel_size << " mm) in " << png_dir << "\n";
+  }
   for (const std::string& o : outputs) {
     const std::string ext = std::filesystem::path(o).extension().string();
-    if (ext == ".cli")
+    if (ext == ".cli" && scan_paths)
+      write_cli(o, scans, co);
+    else if (ext == ".cli")
       write_cli(o, layers, co);
     else if (ext == ".slc")
       write_slc(o, layers, explicit_planes.empty() ? layer_height : 0.0);

@@ -17,6 +17,7 @@ add_library(mlslice_core
   polygon_crossing.cpp
   print_path.cpp
   random.cpp
+  rasterize.cpp
   reeb_graph.cpp
   slicer.cpp
   spatial_sort.cpp

@@ -7,6 +7,7 @@ add_library(mlslice_io
   atomic_file.cpp
   cgal_kd_tree_index.cpp
   json_writer.cpp
+  layer_file_stats.cpp
   number_text.cpp
   ply_header.cpp
   point_cloud_normals.cpp
@@ -18,9 +19,11 @@ add_library(mlslice_io
   write_toolpath_svg.cpp
   write_layers.cpp
   text_records.cpp
+  write_png_layers.cpp
   write_point_cloud.cpp
   write_stl.cpp
 )
 target_include_directories(mlslice_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mlslice_io PUBLIC mlslice_core PRIVATE CGAL::CGAL TBB::tbb)
+find_package(PNG REQUIRED)
+target_link_libraries(mlslice_io PUBLIC mlslice_core PRIVATE CGAL::CGAL TBB::tbb PNG::PNG)
 target_compile_definitions(mlslice_io PRIVATE CGAL_LINKED_WITH_TBB)

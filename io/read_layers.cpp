@@ -121,13 +121,13 @@ LayerFile read_cli(const std::string& bytes, const std::string& path) {
           const std::int64_t n = lng ? in.get<std::int32_t>("count") : in.get<std::uint16_t>("count");
           if (n < 0) throw InputError(path + ": negative hatch count at byte " + std::to_string(in.pos()));
           check_count(static_cast<std::uint64_t>(n), lng ? 16 : 8, in, path, "hatch");
-          for (std::int64_t i = 0; i < 4 * n; ++i) {
-            if (lng)
-              in.get<float>("hatch");
-            else
-              in.get<std::uint16_t>("hatch");
+          FileLayer& layer = need_layer();
+          for (std::int64_t i = 0; i < n; ++i) {
+            double v[4];
+            for (double& x : v) x = (lng ? in.get<float>("hatch") : in.get<std::uint16_t>("hatch")) * f.units;
+            layer.hatch_segments.push_back({Eigen::Vector2d(v[0], v[1]), Eigen::Vector2d(v[2], v[3])});
           }
-          need_layer().hatches += static_cast<std::size_t>(n);
+          layer.hatches += static_cast<std::size_t>(n);
           break;
         }
         default:
@@ -183,7 +183,17 @@ LayerFile read_cli(const std::string& bytes, const std::string& path) {
     } else if (name == "HATCHES") {
       if (f.layers.empty()) throw InputError(path + ": $$HATCHES before the first $$LAYER");
       if (args.size() < 2) throw InputError(path + ": $$HATCHES needs id and a count");
-      f.layers.back().hatches += static_cast<std::size_t>(number(args[1], path, "$$HATCHES"));
+      const double n = number(args[1], path, "$$HATCHES");
+      if (n < 0 || n != std::floor(n) || args.size() != 2 + 4 * static_cast<std::size_t>(n))
+        throw InputError(path + ": $$HATCHES promises " + args[1] + " segments, has " +
+                         std::to_string((args.size() - 2) / 4));
+      FileLayer& layer = f.layers.back();
+      for (std::size_t k = 2; k + 3 < args.size(); k += 4)
+        layer.hatch_segments.push_back({Eigen::Vector2d(number(args[k], path, "$$HATCHES") * f.units,
+                                                        number(args[k + 1], path, "$$HATCHES") * f.units),
+                                        Eigen::Vector2d(number(args[k + 2], path, "$$HATCHES") * f.units,
+                                                        number(args[k + 3], path, "$$HATCHES") * f.units)});
+      layer.hatches += static_cast<std::size_t>(n);
     }
   }
   return f;

@@ -2,6 +2,7 @@
 // Readers for CLI (ASCII and binary, short and long forms) and SLC layer files, ours or
 // another writer's. Every count is checked against the bytes left before it is used.
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct FileLayer {
   double z = 0.0;  // mm
   std::vector<FilePolyline> polylines;
   std::size_t hatches = 0;
+  std::vector<std::array<Eigen::Vector2d, 2>> hatch_segments;  // start, end (mm)
 };
 
 struct LayerFile {

@@ -38,28 +38,57 @@ std::string mm(double v) {
 
 BoundingBox layers_bounds(const std::vector<Layer>& layers) {
   BoundingBox b;
-  bool first = true;
+  bool have_xy = false, have_z = false;
   for (const Layer& l : layers) {
     for (const SliceContour& c : l.contours)
       for (const auto& p : c.points) {
-        const Eigen::Vector3d q(p.x(), p.y(), l.z);
-        if (first) b.min = b.max = q;
-        b.min = b.min.cwiseMin(q);
-        b.max = b.max.cwiseMax(q);
-        first = false;
+        if (!have_xy) b.min.head<2>() = b.max.head<2>() = p;
+        b.min.head<2>() = b.min.head<2>().cwiseMin(p);
+        b.max.head<2>() = b.max.head<2>().cwiseMax(p);
+        have_xy = true;
       }
-    if (first) b.min = b.max = Eigen::Vector3d(0, 0, l.z);
+    if (!have_z) b.min.z() = b.max.z() = l.z;
     b.min.z() = std::min(b.min.z(), l.z);
     b.max.z() = std::max(b.max.z(), l.z);
-    first = false;
+    have_z = true;
   }
   return b;
 }
 
+std::vector<ScanLayer> scan_layers(const std::vector<Layer>& layers) {
+  std::vector<ScanLayer> out;
+  for (const Layer& l : layers) {
+    ScanLayer s;
+    s.z = l.z;
+    for (const SliceContour& c : l.contours) s.polylines.push_back({c.outer ? 1 : 0, c.points});
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 void write_cli(const std::string& path, const std::vector<Layer>& layers, const CliOptions& o) {
+  write_cli(path, scan_layers(layers), o);
+}
+
+void write_cli(const std::string& path, const std::vector<ScanLayer>& layers, const CliOptions& o) {
   AtomicFile file(path);
   std::ostream& out = file.stream();
-  const BoundingBox b = layers_bounds(layers);
+  BoundingBox b;
+  bool have_xy = false;
+  auto grow = [&](const Eigen::Vector2d& p) {
+    if (!have_xy) b.min.head<2>() = b.max.head<2>() = p;
+    b.min.head<2>() = b.min.head<2>().cwiseMin(p);
+    b.max.head<2>() = b.max.head<2>().cwiseMax(p);
+    have_xy = true;
+  };
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    for (const ScanPolyline& c : layers[k].polylines)
+      for (const auto& p : c.points) grow(p);
+    for (const HatchSegment& h : layers[k].hatches) grow(h[0]), grow(h[1]);
+    if (k == 0) b.min.z() = b.max.z() = layers[k].z;
+    b.min.z() = std::min(b.min.z(), layers[k].z);
+    b.max.z() = std::max(b.max.z(), layers[k].z);
+  }
   out << "$$HEADERSTART\n" << (o.binary ? "$$BINARY\n" : "$$ASCII\n");
   char units[32];
   std::snprintf(units, sizeof units, "%.6f", o.units);
@@ -75,36 +104,73 @@ void write_cli(const std::string& path, const std::vector<Layer>& layers, const 
   char count[16];
   std::snprintf(count, sizeof count, "%06zu", layers.size());
   out << "$$LAYERS/" << count << "\n$$HEADEREND";
+  // Closed polylines repeat their first point; dir 1 outer (CCW), 0 hole (CW), 2 open.
+  auto ascii_polylines = [&](const ScanLayer& l) {
+    for (const ScanPolyline& c : l.polylines) {
+      if (c.points.empty()) continue;
+      const bool closed = c.dir != 2;
+      const std::size_t n = c.points.size() + (closed ? 1 : 0);
+      out << "$$POLYLINE/1," << c.dir << "," << n;
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& p = c.points[i % c.points.size()];
+        out << "," << fixed(p.x(), o.units) << "," << fixed(p.y(), o.units);
+      }
+      out << "\n";
+    }
+  };
+  auto ascii_hatches = [&](const ScanLayer& l) {
+    if (l.hatches.empty()) return;
+    out << "$$HATCHES/1," << l.hatches.size();
+    for (const HatchSegment& h : l.hatches)
+      out << "," << fixed(h[0].x(), o.units) << "," << fixed(h[0].y(), o.units) << "," << fixed(h[1].x(), o.units)
+          << "," << fixed(h[1].y(), o.units);
+    out << "\n";
+  };
+  // Long forms only: 127 layer (float32 z), 130 polyline (int32 id, dir, n; float32 x, y),
+  // 132 hatches (int32 id, n; n x 4 float32).
+  auto binary_polylines = [&](const ScanLayer& l) {
+    for (const ScanPolyline& c : l.polylines) {
+      if (c.points.empty()) continue;
+      const bool closed = c.dir != 2;
+      const std::size_t n = c.points.size() + (closed ? 1 : 0);
+      put<std::uint16_t>(out, 130);
+      put<std::int32_t>(out, 1);
+      put<std::int32_t>(out, c.dir);
+      put<std::int32_t>(out, static_cast<std::int32_t>(n));
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& p = c.points[i % c.points.size()];
+        put<float>(out, static_cast<float>(p.x() / o.units));
+        put<float>(out, static_cast<float>(p.y() / o.units));
+      }
+    }
+  };
+  auto binary_hatches = [&](const ScanLayer& l) {
+    if (l.hatches.empty()) return;
+    put<std::uint16_t>(out, 132);
+    put<std::int32_t>(out, 1);
+    put<std::int32_t>(out, static_cast<std::int32_t>(l.hatches.size()));
+    for (const HatchSegment& h : l.hatches)
+      for (const Eigen::Vector2d* p : {&h[0], &h[1]}) {
+        put<float>(out, static_cast<float>(p->x() / o.units));
+        put<float>(out, static_cast<float>(p->y() / o.units));
+      }
+  };
   if (!o.binary) {
     out << "\n$$GEOMETRYSTART\n";
-    for (const Layer& l : layers) {
+    for (const ScanLayer& l : layers) {
       out << "$$LAYER/" << fixed(l.z, o.units) << "\n";
-      for (const SliceContour& c : l.contours) {
-        out << "$$POLYLINE/1," << (c.outer ? 1 : 0) << "," << c.points.size() + 1;
-        for (std::size_t i = 0; i <= c.points.size(); ++i) {
-          const auto& p = c.points[i % c.points.size()];
-          out << "," << fixed(p.x(), o.units) << "," << fixed(p.y(), o.units);
-        }
-        out << "\n";
-      }
+      if (l.hatches_first) ascii_hatches(l);
+      ascii_polylines(l);
+      if (!l.hatches_first) ascii_hatches(l);
     }
     out << "$$GEOMETRYEND\n";
   } else {
-    // Long forms only: 127 layer (float32 z), 130 polyline (int32 id, dir, n; float32 x, y).
-    for (const Layer& l : layers) {
+    for (const ScanLayer& l : layers) {
       put<std::uint16_t>(out, 127);
       put<float>(out, static_cast<float>(l.z / o.units));
-      for (const SliceContour& c : l.contours) {
-        put<std::uint16_t>(out, 130);
-        put<std::int32_t>(out, 1);
-        put<std::int32_t>(out, c.outer ? 1 : 0);
-        put<std::int32_t>(out, static_cast<std::int32_t>(c.points.size() + 1));
-        for (std::size_t i = 0; i <= c.points.size(); ++i) {
-          const auto& p = c.points[i % c.points.size()];
-          put<float>(out, static_cast<float>(p.x() / o.units));
-          put<float>(out, static_cast<float>(p.y() / o.units));
-        }
-      }
+      if (l.hatches_first) binary_hatches(l);
+      binary_polylines(l);
+      if (!l.hatches_first) binary_hatches(l);
     }
   }
   file.commit();

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/scan_layer.hpp"
 #include "core/slicer.hpp"
 
 namespace mlslice {
@@ -18,6 +19,13 @@ struct CliOptions {
 // z and the contour coordinates are in mm. dir 1 for outer boundaries (counter-
 // clockwise), 0 for holes (clockwise); closed polylines repeat their first point.
 void write_cli(const std::string& path, const std::vector<Layer>& layers, const CliOptions& options);
+
+// Scan contours and hatches ($$HATCHES / long form 132 after the layer's polylines, or
+// before them with hatches_first).
+void write_cli(const std::string& path, const std::vector<ScanLayer>& layers, const CliOptions& options);
+
+// The slicer's contours as scan layers (no hatches).
+std::vector<ScanLayer> scan_layers(const std::vector<Layer>& layers);
 
 // SLC 2.0, millimetres, one sampling-table entry (first z, layer thickness).
 void write_slc(const std::string& path, const std::vector<Layer>& layers, double layer_thickness);

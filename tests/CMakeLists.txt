@@ -17,6 +17,7 @@ add_executable(mlslice_core_tests
   core/mls_projection_test.cpp
   core/noise_estimate_test.cpp
   core/polygon_crossing_test.cpp
+  core/rasterize_test.cpp
   core/reeb_graph_test.cpp
   core/slicer_test.cpp
   core/spatial_sort_test.cpp
@@ -34,6 +35,7 @@ add_executable(mlslice_io_tests
   io/point_cloud_normals_test.cpp
   io/read_point_cloud_test.cpp
   io/write_gcode_test.cpp
+  io/write_hatches_test.cpp
   io/write_layers_test.cpp
 )
 target_link_libraries(mlslice_io_tests PRIVATE mlslice_io mlslice_test_main)
@@ -43,6 +45,7 @@ catch_discover_tests(mlslice_io_tests TEST_PREFIX "io: ")
 # toolpath/: regions, offsets, perimeters, infill, solid layers (Clipper).
 add_executable(mlslice_toolpath_tests
   toolpath/fdm_toolpaths_test.cpp
+  toolpath/hatching_test.cpp
   toolpath/infill_test.cpp
   toolpath/perimeters_test.cpp
   toolpath/polygon_ops_test.cpp
@@ -56,6 +59,7 @@ add_executable(mlslice_cli_tests
   apps/cli_bad_input_test.cpp
   apps/cli_commands_test.cpp
   apps/cli_gcode_test.cpp
+  apps/cli_sls_test.cpp
   support/run_command.cpp
 )
 target_link_libraries(mlslice_cli_tests PRIVATE mlslice_core mlslice_test_main)

@@ -5,6 +5,7 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 
 add_library(mlslice_toolpath
   fdm_toolpaths.cpp
+  hatching.cpp
   infill.cpp
   layer_regions.cpp
   path_order.cpp

@@ -72,7 +72,7 @@ TEST_CASE("G-code of a sampled box with a hole, checked by gcoder", "[cli][gcode
   CHECK(std::stod(field(g.out, "z").at(1)) == Approx(11.95).margin(1e-3));
 }
 
-TEST_CASE("--preview-layers writes an SVG of those layers' toolpaths", "[cli][gcode]") {
+TEST_CASE("the toolpath preview SVG shows the layers asked for", "[cli][gcode]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
   const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "-o", d.file("p.svg"),

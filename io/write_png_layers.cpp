@@ -1,0 +1,99 @@
+#include "io/write_png_layers.hpp"
+
+#include <png.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "core/input_error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/json_writer.hpp"
+
+namespace mlslice {
+
+namespace {
+
+void write_to_stream(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::ostream*>(png_get_io_ptr(png));
+  out->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
+}
+
+void flush_stream(png_structp png) { static_cast<std::ostream*>(png_get_io_ptr(png))->flush(); }
+
+}  // namespace
+
+void write_png(const std::string& path, const std::vector<std::uint8_t>& pixels, int width, int height) {
+  AtomicFile file(path);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw InputError(path + ": cannot start the PNG encoder");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw InputError(path + ": the PNG encoder failed");
+  }
+  png_set_write_fn(png, &file.stream(), write_to_stream, flush_stream);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int row = 0; row < height; ++row)
+    png_write_row(png, const_cast<png_bytep>(pixels.data() + static_cast<std::size_t>(row) * width));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  file.commit();
+}
+
+PixelGrid write_png_layers(const std::string& dir, const std::vector<Layer>& layers, double pixel) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir + ": cannot create the --png-layers folder (" + ec.message() + ")");
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const Layer& l : layers)
+    for (const SliceContour& c : l.contours)
+      for (const auto& p : c.points) {
+        x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+        y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+      }
+  if (!(x1 >= x0)) x0 = y0 = 0, x1 = y1 = pixel;
+  PixelGrid g;
+  g.pixel = pixel;
+  g.x0 = std::floor(x0 / pixel) * pixel - pixel;
+  g.y0 = std::floor(y0 / pixel) * pixel - pixel;
+  g.width = static_cast<int>(std::ceil((x1 - g.x0) / pixel)) + 1;
+  g.height = static_cast<int>(std::ceil((y1 - g.y0) / pixel)) + 1;
+  if (static_cast<double>(g.width) * g.height > 4e8)
+    throw InputError(dir + ": " + std::to_string(g.width) + " x " + std::to_string(g.height) +
+                     " pixels a layer is too many; choose a larger --pixel-size");
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    std::vector<std::vector<Eigen::Vector2d>> polys;
+    for (const SliceContour& c : layers[k].contours) polys.push_back(c.points);
+    char name[32];
+    std::snprintf(name, sizeof name, "layer_%05zu.png", k + 1);
+    names.emplace_back(name);
+    write_png((std::filesystem::path(dir) / name).string(), rasterize_even_odd(polys, g), g.width, g.height);
+  }
+  AtomicFile manifest((std::filesystem::path(dir) / "manifest.json").string());
+  JsonWriter j(manifest.stream());
+  j.begin_object();
+  j.field("pixel_size_mm", pixel).field("width", g.width).field("height", g.height);
+  j.key("origin_mm").begin_array().value(g.x0).value(g.y0).end_array();
+  j.field("fill", "even-odd, 255 solid");
+  j.key("layers").begin_array();
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    j.begin_object();
+    j.field("z", layers[k].z).field("file", names[k]);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  manifest.commit();
+  return g;
+}
+
+}  // namespace mlslice
