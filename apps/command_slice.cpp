@@ -181,8 +181,12 @@ int run_slice(const Args& args) {
     finish_fdm_options(fdm, layer_height);
     fdm.toolpath.threads = threads;
     fdm.gcode.version = MLSLICE_VERSION;
+    // Every setting that shapes the print, defaults included (as PrusaSlicer writes them);
+    // not the run's own (threads, files), so that the bytes do not depend on them.
     for (const auto& [name, value] : vm) {
-      if (value.defaulted() || name == "input" || name == "output" || name == "load") continue;
+      if (name == "input" || name == "output" || name == "load" || name == "help" || name == "threads" ||
+          name == "report" || name == "stamp" || name == "preview-layers" || name == "png-layers")
+        continue;
       std::ostringstream v;
       const auto& any = value.value();
       if (any.type() == typeid(double))

@@ -100,6 +100,10 @@ TEST_CASE("G-code output is byte-identical for any thread count, density as 20% 
   REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("2.gcode"), "--threads", "2", "--layer-height", "0.3",
                        "--fill-density", "0.2"})
               .status == 0);
+  REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("3.gcode"), "--threads", "2", "--layer-height", "0.3",
+                       "--fill-density", "20%"})
+              .status == 0);
+  CHECK(slurp(d.file("1.gcode")) == slurp(d.file("3.gcode")));  // whole files
   const std::string a = slurp(d.file("1.gcode")), b = slurp(d.file("2.gcode"));
   // The header lists the settings given, which differ in spelling only: compare from G21 on.
   CHECK(a.substr(a.find("G21")) == b.substr(b.find("G21")));
