@@ -1,9 +1,11 @@
 // mlslice slice INPUT -o OUT [-o OUT2 ...]: topologically guaranteed layers as CLI, SLC
 // and SVG, with a JSON report.
+#include <atomic>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "apps/command_line.hpp"
 #include "apps/fdm_options.hpp"
@@ -14,6 +16,7 @@
 #include "core/slicer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
+#include "io/sha256.hpp"
 #include "io/write_gcode.hpp"
 #include "io/write_layers.hpp"
 #include "io/write_png_layers.hpp"
@@ -44,11 +47,28 @@ std::vector<double> parse_planes(const std::string& text) {
 }
 
 void write_report(const std::string& path, const PreparedInput& in, const MorseAnalysis& a,
-                  const std::vector<Layer>& layers, const StageTimes& timing, const SliceOptions& so) {
+                  const std::vector<Layer>& layers, const StageTimes& timing, const SliceOptions& so,
+                  const std::vector<std::string>& outputs,
+                  const std::vector<std::pair<std::string, std::string>>& settings,
+                  const std::vector<std::string>& warnings) {
   AtomicFile file(path);
   JsonWriter j(file.stream());
   j.begin_object();
+  j.field("mlslice_version", MLSLICE_VERSION);
   j.field("file", in.path);
+  j.key("settings").begin_object();
+  for (const auto& [k, v] : settings) j.field(k, v);
+  j.end_object();
+  j.key("outputs").begin_array();
+  for (const std::string& o : outputs) {
+    std::uintmax_t size = 0;
+    const std::string sum = sha256_file(o, &size);
+    j.begin_object();
+    j.field("path", o).field("bytes", static_cast<long long>(size)).field("sha256", sum);
+    j.end_object();
+  }
+  j.end_array();
+  j.field("warnings", warnings);
   j.key("mls").begin_object();
   j.field("points", in.cloud.size()).field("h", in.h).field("average_spacing", in.average_spacing);
   j.field("h_automatic", in.h_automatic).field("noise_sigma", in.noise_sigma);
@@ -86,18 +106,26 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
 
 int run_slice(const Args& args) {
   InputOptions input;
-  std::string file, planes, report, cli_format = "ascii";
-  std::vector<std::string> outputs;
+  std::string planes, report, cli_format = "ascii", output_dir, output_name = "{stem}.{ext}", progress;
+  std::vector<std::string> files, outputs, formats;
+  unsigned jobs = 1;
+  bool quiet = false;
   double layer_height = 0.1, chord_tol = 0.005, cli_units = 1.0;
   double z_origin = 0;
   bool strict = false, stamp = false, no_bias_correction = false;
   unsigned threads = 0;
   po::options_description options("Options");
-  options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")(
-      "output,o", po::value(&outputs)->required(), "layer file: .cli, .slc, .svg or .gcode (repeat for several)")(
-      "layer-height", po::value(&layer_height)->default_value(0.1),
-      "layer thickness H, mm; planes at z0 + (k + 1/2) H")("z-origin", po::value(&z_origin),
-                                                           "z0 (default: the lowest point of the surface)")(
+  options.add_options()("input", po::value(&files)->required(), "point clouds (.ply .xyz .pwn .off)")(
+      "output,o", po::value(&outputs), "layer file: .cli, .slc, .svg or .gcode (repeat for several; one input)")(
+      "output-dir", po::value(&output_dir), "batch: write every input's outputs into DIR")(
+      "output-name", po::value(&output_name)->default_value("{stem}.{ext}"),
+      "batch: file name pattern ({stem}: input name without extension, {ext}: format)")(
+      "output-format,f", po::value(&formats), "batch: cli, slc, svg or gcode (repeat for several)")(
+      "jobs", po::value(&jobs)->default_value(1), "batch: inputs sliced at the same time")(
+      "quiet,q", po::bool_switch(&quiet), "print errors only")("layer-height",
+                                                               po::value(&layer_height)->default_value(0.1),
+                                                               "layer thickness H, mm; planes at z0 + (k + 1/2) H")(
+      "z-origin", po::value(&z_origin), "z0 (default: the lowest point of the surface)")(
       "planes", po::value(&planes), "explicit plane heights z1,z2,... instead of --layer-height")(
       "chord-tol", po::value(&chord_tol)->default_value(0.005), "chord error of the contours, mm")(
       "no-bias-correction", po::bool_switch(&no_bias_correction),
@@ -106,7 +134,8 @@ int run_slice(const Args& args) {
       "cli-format", po::value(&cli_format)->default_value("ascii"), "CLI encoding: ascii or binary")(
       "cli-units", po::value(&cli_units)->default_value(1.0), "CLI $$UNITS: mm per coordinate unit")(
       "stamp", po::bool_switch(&stamp), "write the date into the CLI header ($$DATE)")(
-      "report", po::value(&report), "write a JSON report: layers, ζ, critical points, timing")(
+      "report", po::value(&report),
+      "JSON report: layers, ζ, critical points, timing (a file; in batch mode a folder: one per job + summary.json)")(
       "threads", po::value(&threads), "threads (default: all cores)");
   options.add(input_options_description(input));
   std::vector<std::string> profiles;
@@ -115,7 +144,7 @@ int run_slice(const Args& args) {
   FdmOptions fdm;
   options.add(fdm_options_description(fdm));
   HatchSettings hatch;
-  std::string hatch_pattern = "lines", scan_order = "contours-first", png_dir;
+  std::string hatch_pattern = "lines", scan_order = "contours-first", png_dir_shared;
   double pixel_size = 0.05;
   po::options_description sls("SLS/SLM/SLA options (CLI hatches, PNG layers; docs/sls.md)");
   sls.add_options()("contour-offset", po::value(&hatch.contour_offset)->default_value(0.0),
@@ -133,16 +162,20 @@ int run_slice(const Args& args) {
       "island-overlap", po::value(&hatch.island_overlap)->default_value(0.1), "mm (checkerboard)")(
       "island-seed", po::value(&hatch.seed)->default_value(1), "seed of the islands' shuffled order")(
       "scan-order", po::value(&scan_order)->default_value("contours-first"), "contours-first or hatches-first")(
-      "png-layers", po::value(&png_dir), "write one 8-bit PNG per layer into this folder (resin/DLP)")(
+      "png-layers", po::value(&png_dir_shared), "write one 8-bit PNG per layer into this folder (resin/DLP)")(
       "pixel-size", po::value(&pixel_size)->default_value(0.05), "mm per pixel of --png-layers");
   options.add(sls);
   po::positional_options_description positional;
-  positional.add("input", 1);
+  positional.add("input", -1);
   po::variables_map vm;
-  if (!parse_command(args, "mlslice slice INPUT -o OUT.cli [-o OUT.slc -o OUT.svg -o OUT.gcode] [options]",
+  if (!parse_command(args,
+                     "mlslice slice INPUT -o OUT.cli [-o OUT.slc -o OUT.svg -o OUT.gcode] [options]\n"
+                     "       mlslice slice A.ply B.ply ... --output-dir DIR -f cli [-f gcode ...] [--jobs N] [options]",
                      "Slices the MLS surface of a point cloud into layers with the topology of the surface:\n"
                      "seeds from the enhanced Reeb graph, contours marched along plane ∩ surface, the count\n"
-                     "of every layer checked against ζ(z). Exit status 3 with --strict if a layer differs.",
+                     "of every layer checked against ζ(z).\n\n"
+                     "Exit status: 0 all done; 1 bad input or usage (in a batch, the other inputs are still\n"
+                     "sliced); 2 internal error; 3 a topology check failed under --strict.",
                      options, positional, vm))
     return 0;
   if (!(layer_height > 0)) throw InputError("--layer-height: expected a positive thickness in mm");
@@ -150,13 +183,43 @@ int run_slice(const Args& args) {
   if (!(cli_units > 0)) throw InputError("--cli-units: expected a positive number of mm per unit");
   if (cli_format != "ascii" && cli_format != "binary")
     throw InputError("--cli-format: '" + cli_format + "', expected ascii or binary");
-  bool gcode = false;
-  for (const std::string& o : outputs) {
-    const std::string ext = std::filesystem::path(o).extension().string();
-    if (ext != ".cli" && ext != ".slc" && ext != ".svg" && ext != ".gcode")
-      throw InputError(o + ": unknown layer format '" + ext + "', expected .cli, .slc, .svg or .gcode");
-    gcode |= ext == ".gcode";
+  // Jobs: one input with -o files, or many with --output-dir, -f and --output-name.
+  std::vector<std::vector<std::string>> job_outputs;
+  if (!outputs.empty()) {
+    if (files.size() > 1) throw InputError("-o names the outputs of one input; for several use --output-dir and -f");
+    if (!output_dir.empty() || !formats.empty()) throw InputError("-o: not with --output-dir or -f");
+    job_outputs.push_back(outputs);
+  } else {
+    if (output_dir.empty() || formats.empty())
+      throw InputError("expected -o FILE, or --output-dir DIR with -f FORMAT (cli, slc, svg, gcode)");
+    if (!std::filesystem::is_directory(output_dir)) throw InputError(output_dir + ": --output-dir is not a folder");
+    for (const std::string& f : formats)
+      if (f != "cli" && f != "slc" && f != "svg" && f != "gcode")
+        throw InputError("-f: unknown format '" + f + "', expected cli, slc, svg or gcode");
+    if (output_name.find("{ext}") == std::string::npos && formats.size() > 1)
+      throw InputError("--output-name: '" + output_name + "' has no {ext}, so the formats would overwrite each other");
+    for (const std::string& in : files) {
+      std::vector<std::string> outs;
+      for (const std::string& f : formats) {
+        std::string name = output_name;
+        for (const auto& [key, value] :
+             {std::pair<std::string, std::string>{"{stem}", std::filesystem::path(in).stem().string()}, {"{ext}", f}})
+          for (std::size_t at; (at = name.find(key)) != std::string::npos;) name.replace(at, key.size(), value);
+        outs.push_back((std::filesystem::path(output_dir) / name).string());
+      }
+      job_outputs.push_back(outs);
+    }
   }
+  if (!(jobs >= 1)) throw InputError("--jobs: expected 1 or more");
+  bool gcode = false;
+  for (const auto& outs : job_outputs)
+    for (const std::string& o : outs) {
+      const std::string ext = std::filesystem::path(o).extension().string();
+      if (ext != ".cli" && ext != ".slc" && ext != ".svg" && ext != ".gcode")
+        throw InputError(o + ": unknown layer format '" + ext + "', expected .cli, .slc, .svg or .gcode");
+      gcode |= ext == ".gcode";
+    }
+  const bool batch = outputs.empty();
   std::vector<double> explicit_planes;
   if (!planes.empty()) explicit_planes = parse_planes(planes);
   try {
@@ -173,19 +236,22 @@ int run_slice(const Args& args) {
     throw InputError("--contour-spacing: expected a positive number of mm");
   if (!(hatch.stripe_width > 0) || !(hatch.island_size > 0) || hatch.stripe_overlap < 0 || hatch.island_overlap < 0)
     throw InputError("--stripe-width, --island-size: expected positive mm; overlaps 0 or more");
-  if (!png_dir.empty() && !(pixel_size > 0)) throw InputError("--pixel-size: expected a positive number of mm");
+  if (!png_dir_shared.empty() && !(pixel_size > 0)) throw InputError("--pixel-size: expected a positive number of mm");
   const bool scan_paths = hatch.hatch_spacing > 0 || hatch.contour_offset > 0 || hatch.contours > 0;
   if (gcode) {
     if (!explicit_planes.empty())
       throw InputError("--planes: not with G-code output, whose layers follow --layer-height");
     finish_fdm_options(fdm, layer_height);
-    fdm.toolpath.threads = threads;
     fdm.gcode.version = MLSLICE_VERSION;
-    // Every setting that shapes the print, defaults included (as PrusaSlicer writes them);
-    // not the run's own (threads, files), so that the bytes do not depend on them.
+  }
+  // Every setting that shapes the output, defaults included (as PrusaSlicer writes them);
+  // not the run's own (threads, files), so that the bytes do not depend on them.
+  std::vector<std::pair<std::string, std::string>> settings;
+  {
     for (const auto& [name, value] : vm) {
       if (name == "input" || name == "output" || name == "load" || name == "help" || name == "threads" ||
-          name == "report" || name == "stamp" || name == "preview-layers" || name == "png-layers")
+          name == "report" || name == "stamp" || name == "preview-layers" || name == "png-layers" ||
+          name == "output-dir" || name == "output-name" || name == "jobs" || name == "quiet")
         continue;
       std::ostringstream v;
       const auto& any = value.value();
@@ -201,148 +267,249 @@ int run_slice(const Args& args) {
         v << boost::any_cast<std::string>(any);
       else
         continue;
-      fdm.gcode.settings.emplace_back(name, v.str());
+      settings.emplace_back(name, v.str());
     }
+    fdm.gcode.settings = settings;
   }
 
-  Timer total, t;
-  PreparedInput in = prepare_input(file, input);
-  StageTimes timing = in.timing;
-  const MorseAnalysis a = analyse_morse(*in.surface, MorseOptions{});
-  timing.insert(timing.end(), a.timing.begin(), a.timing.end());
-  t.lap();
-  for (const auto& f : a.failures) std::cerr << "warning: analysis check failed: " << f << "\n";
-  double zmin = 0, zmax = 0;
-  if (!a.entities.entities.empty()) {
-    zmin = a.entities.entities.front().height;
-    zmax = a.entities.entities.back().height;
-  }
-  const double z0 = vm.count("z-origin") ? z_origin : zmin;
-  // G-code: a first layer of --first-layer-height, then --layer-height; each plane at the
-  // middle of its layer (as PrusaSlicer slices).
-  std::vector<double> print_top, print_height;
-  std::vector<double> heights;
-  if (gcode) {
-    for (double bottom = 0.0;;) {
-      const double hk = print_top.empty() ? fdm.first_layer_height : layer_height;
-      if (!(z0 + bottom + 0.5 * hk < zmax)) break;  // the plane must cut the part
-      heights.push_back(z0 + bottom + 0.5 * hk);
-      print_top.push_back(bottom + hk);
-      print_height.push_back(hk);
-      bottom += hk;
-    }
-  } else {
-    heights = !explicit_planes.empty() ? explicit_planes : layer_heights(zmin, zmax, layer_height, z0);
-  }
-  std::vector<std::size_t> preview;  // checked before the slicing, which takes the time
-  if (!fdm.preview_layers.empty()) preview = parse_preview_layers(fdm.preview_layers, heights.size());
-  SliceOptions so;
-  so.march.chord_tol = chord_tol;
-  so.bias_correction = !no_bias_correction;
-  so.threads = threads;
-  const std::vector<Layer> layers = slice_layers(*in.surface, a, HeightFunction{}, heights, so);
-  timing.emplace_back("slice", t.lap());
-  std::size_t mismatches = 0, vertices = 0, contours = 0;
-  for (const Layer& l : layers) {
-    mismatches += l.status == LayerStatus::Mismatch;
-    vertices += l.vertices;
-    contours += l.contours.size();
-    if (l.status == LayerStatus::Mismatch)
-      for (const auto& w : l.warnings) std::cerr << "warning: " << w << "\n";
-  }
-  if (strict && (mismatches > 0 || !a.failures.empty())) {
-    std::cerr << "error: " << file << ": " << mismatches << " layer(s) differ from ζ(z) and " << a.failures.size()
-              << " analysis check(s) failed (--strict), no layer file written\n";
-    return 3;
-  }
-  CliOptions co;
-  co.binary = cli_format == "binary";
-  co.units = cli_units;
-  co.stamp = stamp;
-  std::vector<PrintLayer> print;
-  GcodeSummary gsum;
-  if (gcode) {
-    // Placement: the part's lowest point at z = 0, its bounding box centred on --center.
-    const BoundingBox b = layers_bounds(layers);
-    const Eigen::Vector2d size(b.max.x() - b.min.x(), b.max.y() - b.min.y());
-    const Eigen::Vector2d shift(fdm.center_x - 0.5 * (b.min.x() + b.max.x()),
-                                fdm.center_y - 0.5 * (b.min.y() + b.max.y()));
-    const double bed_w = fdm.bed_max_x - fdm.bed_min_x, bed_d = fdm.bed_max_y - fdm.bed_min_y;
-    auto mm = [](double v) {
-      std::ostringstream o;
-      o.setf(std::ios::fixed);
-      o.precision(1);
-      o << v;
-      return o.str();
+  // One job: an input and its outputs; what it prints goes to `out` and `err`.
+  const FdmOptions& fdm_shared = fdm;
+  auto run_job = [&](const std::string& file, const std::vector<std::string>& outputs, const std::string& report,
+                     unsigned threads, std::ostream& out, std::ostream& err) -> int {
+    FdmOptions fdm = fdm_shared;  // each job its own copy (threads)
+    fdm.toolpath.threads = threads;
+    const std::string png_dir =
+        batch && !png_dir_shared.empty()
+            ? (std::filesystem::path(png_dir_shared) / std::filesystem::path(file).stem()).string()
+            : png_dir_shared;
+    std::vector<std::string> warnings_seen;  // also in the report
+    auto warn = [&](const std::string& w) {
+      err << "warning: " << w << "\n";
+      warnings_seen.push_back(w);
     };
-    if (b.min.x() + shift.x() < fdm.bed_min_x || b.max.x() + shift.x() > fdm.bed_max_x ||
-        b.min.y() + shift.y() < fdm.bed_min_y || b.max.y() + shift.y() > fdm.bed_max_y)
-      throw InputError(file + ": the part (" + mm(size.x()) + " x " + mm(size.y()) + " mm) placed at " +
-                       mm(fdm.center_x) + "," + mm(fdm.center_y) + " does not fit the bed (" + mm(bed_w) + " x " +
-                       mm(bed_d) + " mm)");
-    std::vector<FdmLayerInput> fl(layers.size());
-    int slivers = 0;
-    for (std::size_t k = 0; k < layers.size(); ++k) {
-      LayerRegions r = layer_regions(layers[k], fdm.toolpath.extrusion_width, shift);
-      slivers += r.slivers_dropped;
-      fl[k] = {print_top[k], print_height[k], std::move(r.regions)};
+    Timer total, t;
+    PreparedInput in = prepare_input(file, input);
+    StageTimes timing = in.timing;
+    const MorseAnalysis a = analyse_morse(*in.surface, MorseOptions{});
+    timing.insert(timing.end(), a.timing.begin(), a.timing.end());
+    t.lap();
+    for (const auto& f : a.failures) warn("analysis check failed: " + f);
+    double zmin = 0, zmax = 0;
+    if (!a.entities.entities.empty()) {
+      zmin = a.entities.entities.front().height;
+      zmax = a.entities.entities.back().height;
     }
-    FdmStats stats;
-    print = plan_fdm_toolpaths(fl, fdm.toolpath, &stats);
-    timing.emplace_back("toolpaths", t.lap());
-    for (const PrintLayer& l : print)
-      for (const std::string& w : l.warnings) std::cerr << "warning: " << w << "\n";
-    if (slivers > 0) std::cerr << "warning: " << slivers << " sliver(s) smaller than the extrusion width dropped\n";
+    const double z0 = vm.count("z-origin") ? z_origin : zmin;
+    // G-code: a first layer of --first-layer-height, then --layer-height; each plane at the
+    // middle of its layer (as PrusaSlicer slices).
+    std::vector<double> print_top, print_height;
+    std::vector<double> heights;
+    if (gcode) {
+      for (double bottom = 0.0;;) {
+        const double hk = print_top.empty() ? fdm.first_layer_height : layer_height;
+        if (!(z0 + bottom + 0.5 * hk < zmax)) break;  // the plane must cut the part
+        heights.push_back(z0 + bottom + 0.5 * hk);
+        print_top.push_back(bottom + hk);
+        print_height.push_back(hk);
+        bottom += hk;
+      }
+    } else {
+      heights = !explicit_planes.empty() ? explicit_planes : layer_heights(zmin, zmax, layer_height, z0);
+    }
+    std::vector<std::size_t> preview;  // checked before the slicing, which takes the time
+    if (!fdm.preview_layers.empty()) preview = parse_preview_layers(fdm.preview_layers, heights.size());
+    SliceOptions so;
+    so.march.chord_tol = chord_tol;
+    so.bias_correction = !no_bias_correction;
+    so.threads = threads;
+    const std::vector<Layer> layers = slice_layers(*in.surface, a, HeightFunction{}, heights, so);
+    timing.emplace_back("slice", t.lap());
+    std::size_t mismatches = 0, vertices = 0, contours = 0;
+    for (const Layer& l : layers) {
+      mismatches += l.status == LayerStatus::Mismatch;
+      vertices += l.vertices;
+      contours += l.contours.size();
+      if (l.status == LayerStatus::Mismatch)
+        for (const auto& w : l.warnings) warn(w);
+    }
+    if (strict && (mismatches > 0 || !a.failures.empty())) {
+      err << "error: " << file << ": " << mismatches << " layer(s) differ from ζ(z) and " << a.failures.size()
+          << " analysis check(s) failed (--strict), no layer file written\n";
+      return 3;
+    }
+    CliOptions co;
+    co.binary = cli_format == "binary";
+    co.units = cli_units;
+    co.stamp = stamp;
+    std::vector<PrintLayer> print;
+    GcodeSummary gsum;
+    if (gcode) {
+      // Placement: the part's lowest point at z = 0, its bounding box centred on --center.
+      const BoundingBox b = layers_bounds(layers);
+      const Eigen::Vector2d size(b.max.x() - b.min.x(), b.max.y() - b.min.y());
+      const Eigen::Vector2d shift(fdm.center_x - 0.5 * (b.min.x() + b.max.x()),
+                                  fdm.center_y - 0.5 * (b.min.y() + b.max.y()));
+      const double bed_w = fdm.bed_max_x - fdm.bed_min_x, bed_d = fdm.bed_max_y - fdm.bed_min_y;
+      auto mm = [](double v) {
+        std::ostringstream o;
+        o.setf(std::ios::fixed);
+        o.precision(1);
+        o << v;
+        return o.str();
+      };
+      if (b.min.x() + shift.x() < fdm.bed_min_x || b.max.x() + shift.x() > fdm.bed_max_x ||
+          b.min.y() + shift.y() < fdm.bed_min_y || b.max.y() + shift.y() > fdm.bed_max_y)
+        throw InputError(file + ": the part (" + mm(size.x()) + " x " + mm(size.y()) + " mm) placed at " +
+                         mm(fdm.center_x) + "," + mm(fdm.center_y) + " does not fit the bed (" + mm(bed_w) + " x " +
+                         mm(bed_d) + " mm)");
+      std::vector<FdmLayerInput> fl(layers.size());
+      int slivers = 0;
+      for (std::size_t k = 0; k < layers.size(); ++k) {
+        LayerRegions r = layer_regions(layers[k], fdm.toolpath.extrusion_width, shift);
+        slivers += r.slivers_dropped;
+        fl[k] = {print_top[k], print_height[k], std::move(r.regions)};
+      }
+      FdmStats stats;
+      print = plan_fdm_toolpaths(fl, fdm.toolpath, &stats);
+      timing.emplace_back("toolpaths", t.lap());
+      for (const PrintLayer& l : print)
+        for (const std::string& w : l.warnings) warn(w);
+      if (slivers > 0) warn(std::to_string(slivers) + " sliver(s) smaller than the extrusion width dropped");
+    }
+    // Powder-bed scan paths: compensated contours and hatches, layer by layer in parallel.
+    std::vector<ScanLayer> scans;
+    if (scan_paths) {
+      scans.resize(layers.size());
+      std::vector<HatchStats> hs(layers.size());
+      parallel_for(layers.size(), threads, [&](std::size_t k) {
+        scans[k] = hatch_layer(layer_regions(layers[k], 0.01).regions, layers[k].z, static_cast<int>(k), hatch, &hs[k]);
+      });
+      const double secs = t.lap();
+      timing.emplace_back("hatching", secs);
+      double scan = 0, jump = 0;
+      std::size_t n = 0;
+      for (std::size_t k = 0; k < layers.size(); ++k)
+        scan += hs[k].scan_length, jump += hs[k].jump_length, n += scans[k].hatches.size();
+      out << "hatching: " << n << " vectors, scan " << std::fixed << std::setprecision(1) << scan << " mm, jump "
+          << jump << " mm, " << std::setprecision(2) << 1000.0 * secs / std::max<std::size_t>(1, layers.size())
+          << " ms a layer\n"
+          << std::defaultfloat << std::setprecision(6);
+    }
+    if (!png_dir.empty()) {
+      const PixelGrid g = write_png_layers(png_dir, layers, pixel_size);
+      out << "PNG layers: " << layers.size() << " images of " << g.width << " x " << g.height << " pixels ("
+          << pixel_size << " mm) in " << png_dir << "\n";
+    }
+    for (const std::string& o : outputs) {
+      const std::string ext = std::filesystem::path(o).extension().string();
+      if (ext == ".cli" && scan_paths)
+        write_cli(o, scans, co);
+      else if (ext == ".cli")
+        write_cli(o, layers, co);
+      else if (ext == ".slc")
+        write_slc(o, layers, explicit_planes.empty() ? layer_height : 0.0);
+      else if (ext == ".gcode")
+        gsum = write_gcode_file(o, print, fdm.gcode);
+      else if (!preview.empty())
+        write_toolpath_svg(o, print, preview);
+      else
+        write_svg(o, layers);
+    }
+    timing.emplace_back("write", t.lap());
+    timing.emplace_back("total", total.seconds());
+    if (!report.empty()) write_report(report, in, a, layers, timing, so, outputs, settings, warnings_seen);
+    out << file << ": " << layers.size() << " layers, " << contours << " contours, " << vertices << " vertices, "
+        << mismatches << " layer(s) differing from ζ(z); genus " << a.genus << "\n";
+    if (gcode)
+      out << "G-code: " << gsum.layers << " layers, filament " << std::fixed << std::setprecision(2) << gsum.filament_mm
+          << " mm (" << gsum.filament_cm3 << " cm3), estimated printing time " << format_duration(gsum.time_s) << "\n";
+    return 0;
+  };
+
+  if (!batch) {
+    std::ostringstream out, err;
+    int status = 0;
+    try {
+      status = run_job(files.front(), job_outputs.front(), report, threads, out, err);
+    } catch (...) {
+      std::cerr << err.str();
+      throw;
+    }
+    std::cerr << err.str();
+    if (!quiet) std::cout << out.str();
+    return status;
   }
-  // Powder-bed scan paths: compensated contours and hatches, layer by layer in parallel.
-  std::vector<ScanLayer> scans;
-  if (scan_paths) {
-    scans.resize(layers.size());
-    std::vector<HatchStats> hs(layers.size());
-    parallel_for(layers.size(), threads, [&](std::size_t k) {
-      scans[k] = hatch_layer(layer_regions(layers[k], 0.01).regions, layers[k].z, static_cast<int>(k), hatch, &hs[k]);
-    });
-    const double secs = t.lap();
-    timing.emplace_back("hatching", secs);
-    double scan = 0, jump = 0;
-    std::size_t n = 0;
-    for (std::size_t k = 0; k < layers.size(); ++k)
-      scan += hs[k].scan_length, jump += hs[k].jump_length, n += scans[k].hatches.size();
-    std::cout << "hatching: " << n << " vectors, scan " << std::fixed << std::setprecision(1) << scan << " mm, jump "
-              << jump << " mm, " << std::setprecision(2) << 1000.0 * secs / std::max<std::size_t>(1, layers.size())
-              << " ms a layer\n"
-              << std::defaultfloat << std::setprecision(6);
+  // Batch: `jobs` inputs at a time, each with its share of the threads; a bad input is
+  // reported and the others go on. Messages are printed in input order.
+  if (!report.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(report, ec);
+    if (!std::filesystem::is_directory(report)) throw InputError(report + ": cannot create the --report folder");
   }
-  if (!png_dir.empty()) {
-    const PixelGrid g = write_png_layers(png_dir, layers, pixel_size);
-    std::cout << "PNG layers: " << layers.size() << " images of " << g.width << " x " << g.height << " pixels ("
-              << pixel_size << " mm) in " << png_dir << "\n";
+  const unsigned cores = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned per_job = std::max(1u, cores / std::min<unsigned>(jobs, static_cast<unsigned>(files.size())));
+  struct JobResult {
+    int status = 0;
+    std::string out, err, error;
+  };
+  std::vector<JobResult> results(files.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t k; (k = next++) < files.size();) {
+      std::ostringstream out, err;
+      JobResult& r = results[k];
+      const std::string job_report =
+          report.empty()
+              ? ""
+              : (std::filesystem::path(report) / (std::filesystem::path(files[k]).stem().string() + ".json")).string();
+      try {
+        r.status = run_job(files[k], job_outputs[k], job_report, per_job, out, err);
+      } catch (const InputError& e) {
+        r.status = 1;
+        r.error = e.what();
+      } catch (const std::exception& e) {
+        r.status = 2;
+        r.error = std::string("internal error: ") + e.what();
+      }
+      r.out = out.str();
+      r.err = err.str();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned j = 1; j < std::min<unsigned>(jobs, static_cast<unsigned>(files.size())); ++j)
+    pool.emplace_back(worker);
+  worker();
+  for (std::thread& th : pool) th.join();
+  int status = 0;
+  for (const JobResult& r : results) {
+    std::cerr << r.err;
+    if (!r.error.empty()) std::cerr << "error: " << r.error << "\n";
+    if (!quiet) std::cout << r.out;
+    // The worst wins: internal error 2, bad input 1, topology 3 only if nothing worse.
+    if (r.status == 2 || (r.status == 1 && status != 2) || (r.status == 3 && status == 0)) status = r.status;
   }
-  for (const std::string& o : outputs) {
-    const std::string ext = std::filesystem::path(o).extension().string();
-    if (ext == ".cli" && scan_paths)
-      write_cli(o, scans, co);
-    else if (ext == ".cli")
-      write_cli(o, layers, co);
-    else if (ext == ".slc")
-      write_slc(o, layers, explicit_planes.empty() ? layer_height : 0.0);
-    else if (ext == ".gcode")
-      gsum = write_gcode_file(o, print, fdm.gcode);
-    else if (!preview.empty())
-      write_toolpath_svg(o, print, preview);
-    else
-      write_svg(o, layers);
+  if (!report.empty()) {
+    AtomicFile f((std::filesystem::path(report) / "summary.json").string());
+    JsonWriter j(f.stream());
+    j.begin_object();
+    j.field("version", MLSLICE_VERSION).field("exit_status", status);
+    j.key("jobs").begin_array();
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      j.begin_object();
+      j.field("input", files[k]);
+      j.field("status", results[k].status == 0 ? "done" : results[k].status == 3 ? "topology" : "failed");
+      j.field("exit_status", results[k].status);
+      if (!results[k].error.empty()) j.field("error", results[k].error);
+      j.field("outputs", job_outputs[k]);
+      if (results[k].status != 1 && results[k].status != 2)
+        j.field("report", (std::filesystem::path(std::filesystem::path(files[k]).stem().string() + ".json")).string());
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+    f.commit();
   }
-  timing.emplace_back("write", t.lap());
-  timing.emplace_back("total", total.seconds());
-  if (!report.empty()) write_report(report, in, a, layers, timing, so);
-  std::cout << file << ": " << layers.size() << " layers, " << contours << " contours, " << vertices << " vertices, "
-            << mismatches << " layer(s) differing from ζ(z); genus " << a.genus << "\n";
-  if (gcode)
-    std::cout << "G-code: " << gsum.layers << " layers, filament " << std::fixed << std::setprecision(2)
-              << gsum.filament_mm << " mm (" << gsum.filament_cm3 << " cm3), estimated printing time "
-              << format_duration(gsum.time_s) << "\n";
-  return 0;
+  return status;
 }
 
 }  // namespace mlslice

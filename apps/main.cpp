@@ -1,12 +1,14 @@
 // mlslice: slices point clouds on their MLS surface. This file dispatches the commands
 // and owns the exit codes: 0 success, 1 bad input or usage, 2 internal error.
 #include <boost/program_options.hpp>
+#include <csignal>
 #include <iostream>
 
 #include "apps/command_line.hpp"
 #include "apps/commands.hpp"
 #include "apps/profile.hpp"
 #include "core/input_error.hpp"
+#include "io/atomic_file.hpp"
 
 namespace mlslice {
 
@@ -79,7 +81,20 @@ int dispatch(int argc, char** argv) {
 }  // namespace
 }  // namespace mlslice
 
+namespace {
+// SIGINT / SIGTERM: remove the temporaries of the outputs being written, then exit
+// 128 + signal as a shell expects (no partial file is left: finished outputs were renamed
+// into place, unfinished ones are gone).
+extern "C" void on_signal(int sig) {
+  mlslice::remove_temporaries();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   try {
     return mlslice::dispatch(argc, argv);
   } catch (const mlslice::InputError& e) {

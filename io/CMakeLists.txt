@@ -14,6 +14,7 @@ add_library(mlslice_io
   point_format.cpp
   read_layers.cpp
   read_point_cloud.cpp
+  sha256.cpp
   write_gcode.cpp
   write_graph_ply.cpp
   write_toolpath_svg.cpp

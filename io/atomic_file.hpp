@@ -28,6 +28,11 @@ class AtomicFile {
   std::string temp_;
   std::ofstream out_;
   bool committed_ = false;
+  int slot_ = -1;
 };
+
+// Unlinks every temporary of an AtomicFile alive now. Async-signal-safe: apps/ calls it
+// from its SIGINT/SIGTERM handler.
+void remove_temporaries();
 
 }  // namespace mlslice

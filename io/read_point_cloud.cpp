@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -26,13 +27,22 @@ using PointWithNormal = std::pair<Point, Vector>;
 using PointMap = CGAL::First_of_pair_property_map<PointWithNormal>;
 using NormalMap = CGAL::Second_of_pair_property_map<PointWithNormal>;
 
-// CGAL's readers print their own diagnostics on std::cerr; ours replace them.
+// CGAL's readers print their own diagnostics on std::cerr; ours replace them. std::cerr is
+// one per process, so while it is redirected no other thread may use it or redirect it:
+// the guard holds a process-wide lock (batch jobs read their inputs one at a time; the
+// reading is a small part of a job).
+std::mutex& cerr_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 class SilenceCerr {
  public:
-  SilenceCerr() : old_(std::cerr.rdbuf(sink_.rdbuf())) {}
+  SilenceCerr() : lock_(cerr_mutex()), old_(std::cerr.rdbuf(sink_.rdbuf())) {}
   ~SilenceCerr() { std::cerr.rdbuf(old_); }
 
  private:
+  std::lock_guard<std::mutex> lock_;
   std::ostringstream sink_;
   std::streambuf* old_;
 };
