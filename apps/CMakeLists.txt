@@ -11,6 +11,7 @@ add_executable(mlslice
   fdm_options.cpp
   input_options.cpp
   profile.cpp
+  progress.cpp
   timer.cpp
 )
 target_link_libraries(mlslice PRIVATE mlslice_core mlslice_io mlslice_toolpath Boost::program_options

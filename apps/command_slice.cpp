@@ -10,6 +10,7 @@
 #include "apps/command_line.hpp"
 #include "apps/fdm_options.hpp"
 #include "apps/input_options.hpp"
+#include "apps/progress.hpp"
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
 #include "core/parallel_for.hpp"
@@ -122,10 +123,12 @@ int run_slice(const Args& args) {
       "batch: file name pattern ({stem}: input name without extension, {ext}: format)")(
       "output-format,f", po::value(&formats), "batch: cli, slc, svg or gcode (repeat for several)")(
       "jobs", po::value(&jobs)->default_value(1), "batch: inputs sliced at the same time")(
-      "quiet,q", po::bool_switch(&quiet), "print errors only")("layer-height",
-                                                               po::value(&layer_height)->default_value(0.1),
-                                                               "layer thickness H, mm; planes at z0 + (k + 1/2) H")(
-      "z-origin", po::value(&z_origin), "z0 (default: the lowest point of the surface)")(
+      "quiet,q", po::bool_switch(&quiet), "print errors only (and no progress)")(
+      "progress", po::value(&progress)->default_value("auto"),
+      "progress on stderr: auto (a bar on a terminal), bar, json (one object a line) or none")(
+      "layer-height", po::value(&layer_height)->default_value(0.1),
+      "layer thickness H, mm; planes at z0 + (k + 1/2) H")("z-origin", po::value(&z_origin),
+                                                           "z0 (default: the lowest point of the surface)")(
       "planes", po::value(&planes), "explicit plane heights z1,z2,... instead of --layer-height")(
       "chord-tol", po::value(&chord_tol)->default_value(0.005), "chord error of the contours, mm")(
       "no-bias-correction", po::bool_switch(&no_bias_correction),
@@ -220,6 +223,7 @@ int run_slice(const Args& args) {
       gcode |= ext == ".gcode";
     }
   const bool batch = outputs.empty();
+  Progress meter(parse_progress_mode(progress, quiet));
   std::vector<double> explicit_planes;
   if (!planes.empty()) explicit_planes = parse_planes(planes);
   try {
@@ -288,7 +292,10 @@ int run_slice(const Args& args) {
       warnings_seen.push_back(w);
     };
     Timer total, t;
+    const std::string job = std::filesystem::path(file).filename().string();
+    meter.update(job, "reading");
     PreparedInput in = prepare_input(file, input);
+    meter.update(job, "analysis");
     StageTimes timing = in.timing;
     const MorseAnalysis a = analyse_morse(*in.surface, MorseOptions{});
     timing.insert(timing.end(), a.timing.begin(), a.timing.end());
@@ -319,6 +326,7 @@ int run_slice(const Args& args) {
     std::vector<std::size_t> preview;  // checked before the slicing, which takes the time
     if (!fdm.preview_layers.empty()) preview = parse_preview_layers(fdm.preview_layers, heights.size());
     SliceOptions so;
+    so.progress = [&](std::size_t done, std::size_t n) { meter.update(job, "slicing", done, n); };
     so.march.chord_tol = chord_tol;
     so.bias_correction = !no_bias_correction;
     so.threads = threads;
@@ -370,6 +378,7 @@ int run_slice(const Args& args) {
         fl[k] = {print_top[k], print_height[k], std::move(r.regions)};
       }
       FdmStats stats;
+      meter.update(job, "toolpaths");
       print = plan_fdm_toolpaths(fl, fdm.toolpath, &stats);
       timing.emplace_back("toolpaths", t.lap());
       for (const PrintLayer& l : print)
@@ -379,6 +388,7 @@ int run_slice(const Args& args) {
     // Powder-bed scan paths: compensated contours and hatches, layer by layer in parallel.
     std::vector<ScanLayer> scans;
     if (scan_paths) {
+      meter.update(job, "hatching");
       scans.resize(layers.size());
       std::vector<HatchStats> hs(layers.size());
       parallel_for(layers.size(), threads, [&](std::size_t k) {
@@ -400,6 +410,7 @@ int run_slice(const Args& args) {
       out << "PNG layers: " << layers.size() << " images of " << g.width << " x " << g.height << " pixels ("
           << pixel_size << " mm) in " << png_dir << "\n";
     }
+    meter.update(job, "writing");
     for (const std::string& o : outputs) {
       const std::string ext = std::filesystem::path(o).extension().string();
       if (ext == ".cli" && scan_paths)
@@ -432,9 +443,11 @@ int run_slice(const Args& args) {
     try {
       status = run_job(files.front(), job_outputs.front(), report, threads, out, err);
     } catch (...) {
+      meter.finish();
       std::cerr << err.str();
       throw;
     }
+    meter.finish();
     std::cerr << err.str();
     if (!quiet) std::cout << out.str();
     return status;
@@ -480,6 +493,7 @@ int run_slice(const Args& args) {
     pool.emplace_back(worker);
   worker();
   for (std::thread& th : pool) th.join();
+  meter.finish();
   int status = 0;
   for (const JobResult& r : results) {
     std::cerr << r.err;

@@ -257,8 +257,15 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
 std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f,
                                 const std::vector<double>& heights, const SliceOptions& options) {
   std::vector<Layer> layers(heights.size());
-  parallel_for(heights.size(), options.threads,
-               [&](std::size_t k) { layers[k] = slice_layer(surface, analysis, f, heights[k], options); });
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  parallel_for(heights.size(), options.threads, [&](std::size_t k) {
+    layers[k] = slice_layer(surface, analysis, f, heights[k], options);
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(++done, heights.size());
+    }
+  });
   return layers;
 }
 

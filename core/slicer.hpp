@@ -3,6 +3,8 @@
 // seeds where the enhanced Reeb graph's arcs cross each plane, contours marched along
 // plane ∩ surface, and the count checked against ζ(z) on every layer.
 #include <Eigen/Core>
+#include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -30,15 +32,17 @@ struct Layer {
   LayerStatus status = LayerStatus::Ok;
   std::vector<SliceContour> contours;
   std::size_t vertices = 0;
-  int open_pieces = 0;  // marched pieces that did not close
+  int open_pieces = 0;      // marched pieces that did not close
   double bias_shift = 0.0;  // the largest in-plane move of the MLS-bias correction (mm)
   std::vector<std::string> warnings;
 };
 
 struct SliceOptions {
-  MarchOptions march;  // chord_tol: --chord-tol (default 0.005 mm)
+  MarchOptions march;           // chord_tol: --chord-tol (default 0.005 mm)
   bool bias_correction = true;  // core/bias_correction.hpp; --no-bias-correction
   unsigned threads = 0;
+  // Called after each layer with (layers done, total), from any thread, one call at a time.
+  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,

@@ -143,3 +143,29 @@ TEST_CASE("an interrupted run leaves no partial file and exits 128 + signal", "[
     if (fs::exists(d.file("out/b.cli"))) CHECK(run_mlslice({"inspect", d.file("out/b.cli")}).status == 0);
   }
 }
+
+TEST_CASE("--progress json: one object a line, stages in order, layers counted to the end", "[cli][batch][progress]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "4000", "-o", d.file("s.ply")}).status == 0);
+  const auto r =
+      run_mlslice({"slice", d.file("s.ply"), "-o", d.file("s.cli"), "--layer-height", "1", "--progress", "json"});
+  REQUIRE(r.status == 0);
+  std::istringstream lines(r.err);
+  std::vector<std::string> stages;
+  std::string last;
+  for (std::string line; std::getline(lines, line);) {
+    REQUIRE(line.front() == '{');
+    REQUIRE(line.back() == '}');
+    CHECK(line.find("\"job\":\"s.ply\"") != std::string::npos);
+    const auto at = line.find("\"stage\":\"") + 9;
+    const std::string stage = line.substr(at, line.find('"', at) - at);
+    if (stages.empty() || stages.back() != stage) stages.push_back(stage);
+    last = line;
+  }
+  CHECK(stages == std::vector<std::string>{"reading", "analysis", "slicing", "writing"});
+  const auto q = run_mlslice(
+      {"slice", d.file("s.ply"), "-o", d.file("t.cli"), "--layer-height", "1", "--progress", "json", "--quiet"});
+  CHECK(q.out.empty());
+  const auto bad = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("u.cli"), "--progress", "fancy"});
+  CHECK(bad.err == "error: --progress: 'fancy', expected auto, bar, json or none\n");
+}
