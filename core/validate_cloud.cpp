@@ -41,6 +41,12 @@ void validate_cloud(const PointCloud& cloud, const std::string& source) {
       if (!v.allFinite()) fail(source, where + "is not finite, expected a unit vector");
       if (!(v.norm() > 1e-12))
         fail(source, where + "has zero length, expected a unit vector (use --normals estimate to recompute them)");
+      // Normals far from unit length are not normals: most often the columns are in
+      // another order than x y z nx ny nz (then these are positions). Slightly unnormalised
+      // ones (within a factor of 2) are normalised by the reader's user.
+      if (v.norm() < 0.5 || v.norm() > 2.0)
+        fail(source, where + "has length " + number(v.norm()) +
+                         ", expected a unit vector (columns in the order x y z nx ny nz?)");
     }
   }
   if (n < kMinSurfacePoints)

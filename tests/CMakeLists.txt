@@ -57,6 +57,7 @@ catch_discover_tests(mlslice_toolpath_tests TEST_PREFIX "toolpath: ")
 # apps/: the command line, run as a user runs it.
 add_executable(mlslice_cli_tests
   apps/cli_bad_input_test.cpp
+  apps/cli_bad_corpus_test.cpp
   apps/cli_batch_test.cpp
   apps/cli_commands_test.cpp
   apps/cli_gcode_test.cpp

@@ -43,3 +43,18 @@ TEST_CASE("degenerate shapes of clouds are refused", "[validate]") {
   for (int i = 0; i < 50; ++i) c.points.emplace_back(i % 7, i / 7, 5);
   CHECK_THROWS_WITH(validate_cloud(c, "p.xyz"), "p.xyz: all points lie on a plane, expected a closed surface");
 }
+
+TEST_CASE("normals far from unit length are refused as swapped columns", "[validate]") {
+  mlslice::PointCloud c;
+  mlslice::Random rng(5);
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d n = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
+    c.points.push_back(n);          // positions on a unit sphere ...
+    c.normals.push_back(10.0 * n);  // ... and "normals" of length 10: the columns swapped
+  }
+  CHECK_THROWS_WITH(mlslice::validate_cloud(c, "s.xyz"),
+                    "s.xyz: point 1 of 100: normal has length 10, expected a unit vector (columns in the order x y "
+                    "z nx ny nz?)");
+  for (auto& n : c.normals) n *= 0.12;  // length 1.2: accepted
+  CHECK_NOTHROW(mlslice::validate_cloud(c, "s.xyz"));
+}
