@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(MLSLICE_BUILD_TESTS "Build the Catch2 tests" ON)
 option(MLSLICE_BUILD_BENCH "Build bench/ (CGAL Poisson comparison; slow to compile)" OFF)
+option(MLSLICE_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -18,6 +19,10 @@ find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(MLSLICE_BUILD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(io)
@@ -26,6 +31,10 @@ add_subdirectory(apps)
 
 if(MLSLICE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(MLSLICE_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(MLSLICE_BUILD_TESTS)

@@ -99,11 +99,13 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
         std::string count_type, item_type;
         in >> count_type >> item_type >> p.name;
         p.is_list = true;
+        p.type = item_type;
         p.count_size = scalar_size(count_type);
         p.size = scalar_size(item_type);
         if (p.count_size == 0 || p.size == 0) fail("unknown list type in '" + line + "'");
       } else {
         in >> p.name;
+        p.type = type;
         p.size = scalar_size(type);
         if (p.size == 0) fail("unknown property type '" + type + "'");
       }
@@ -123,6 +125,16 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
   for (const char* c : {"x", "y", "z"})
     if (v->index_of(c) < 0)
       throw InputError(source + ": the vertex element has no property '" + c + "', expected x, y and z");
+  // Coordinates and normals as floating point (CGAL's reader assumes it: an integer x made
+  // it call through a null pointer, found by tests/fuzz).
+  for (const char* c : {"x", "y", "z", "nx", "ny", "nz"}) {
+    const int i = v->index_of(c);
+    if (i < 0) continue;
+    const PlyProperty& p = v->properties[static_cast<std::size_t>(i)];
+    if (p.is_list || (p.type != "float" && p.type != "float32" && p.type != "double" && p.type != "float64"))
+      throw InputError(source + ": the vertex property '" + c + "' is " + (p.is_list ? "a list" : p.type) +
+                       ", expected float or double");
+  }
   return header;
 }
 

@@ -11,6 +11,7 @@ enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
 struct PlyProperty {
   std::string name;
+  std::string type;  // as written (float, float32, double, int, uchar, ...); of the items for lists
   int size = 0;  // bytes of a scalar property, or of each list item
   bool is_list = false;
   int count_size = 0;  // bytes of a list's count

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <fstream>
 
 #include "core/analytic_shape.hpp"
 #include "core/input_error.hpp"
@@ -134,4 +135,13 @@ TEST_CASE("missing files, folders and empty files are named", "[read]") {
   CHECK_THROWS_WITH(read_point_cloud(dir.path()), dir.path() + ": is a directory, expected a point-cloud file");
   CHECK_THROWS_WITH(read_point_cloud(dir.write("e.xyz", "")),
                     dir.file("e.xyz") + ": file is empty, expected a point cloud");
+}
+
+TEST_CASE("PLY coordinates must be float or double (found by fuzzing)", "[read][ply]") {
+  mlslice::test::TempDir d;
+  const std::string f = d.file("int.ply");
+  std::ofstream(f, std::ios::binary) << "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                                        "property int32 y\nproperty float z\nend_header\n"
+                                     << std::string(12, '\0');
+  CHECK_THROWS_WITH(mlslice::read_point_cloud(f), f + ": the vertex property 'y' is int32, expected float or double");
 }
