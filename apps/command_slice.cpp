@@ -17,6 +17,7 @@
 #include "core/slicer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
+#include "io/number_text.hpp"
 #include "io/sha256.hpp"
 #include "io/write_gcode.hpp"
 #include "io/write_layers.hpp"
@@ -142,8 +143,10 @@ int run_slice(const Args& args) {
       "threads", po::value(&threads), "threads (default: all cores)");
   options.add(input_options_description(input));
   std::vector<std::string> profiles;
+  std::string save_profile;
   options.add_options()("load", po::value(&profiles)->composing(),
-                        "INI profile (repeatable; later files win, the command line wins over all)");
+                        "INI profile (repeatable; later files win, the command line wins over all)")(
+      "save", po::value(&save_profile), "write the effective settings as an INI profile (for --load)");
   FdmOptions fdm;
   options.add(fdm_options_description(fdm));
   HatchSettings hatch;
@@ -255,12 +258,13 @@ int run_slice(const Args& args) {
     for (const auto& [name, value] : vm) {
       if (name == "input" || name == "output" || name == "load" || name == "help" || name == "threads" ||
           name == "report" || name == "stamp" || name == "preview-layers" || name == "png-layers" ||
-          name == "output-dir" || name == "output-name" || name == "jobs" || name == "quiet")
+          name == "output-dir" || name == "output-name" || name == "jobs" || name == "quiet" || name == "save" ||
+          name == "progress")
         continue;
       std::ostringstream v;
       const auto& any = value.value();
       if (any.type() == typeid(double))
-        v << boost::any_cast<double>(any);
+        v << shortest(boost::any_cast<double>(any));  // exact: a saved profile reloads the same
       else if (any.type() == typeid(int))
         v << boost::any_cast<int>(any);
       else if (any.type() == typeid(unsigned))
@@ -274,6 +278,16 @@ int run_slice(const Args& args) {
       settings.emplace_back(name, v.str());
     }
     fdm.gcode.settings = settings;
+  }
+  if (!save_profile.empty()) {
+    AtomicFile f(save_profile);
+    f.stream() << "# mlslice " << MLSLICE_VERSION << ": the settings of a run (mlslice slice --load this file)\n";
+    for (const auto& [k, v] : settings) {
+      std::string key = k;
+      std::replace(key.begin(), key.end(), '-', '_');
+      f.stream() << key << " = " << v << "\n";
+    }
+    f.commit();
   }
 
   // One job: an input and its outputs; what it prints goes to `out` and `err`.

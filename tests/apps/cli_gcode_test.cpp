@@ -169,3 +169,17 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
     CHECK(slurp(d.file("out.gcode")).empty());
   }
 }
+
+TEST_CASE("--save writes the effective settings; --load of it gives the same G-code", "[cli][gcode][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "5000", "-o", d.file("b.ply")}).status == 0);
+  REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("1.gcode"), "--layer-height", "0.3", "--perimeters", "3",
+                       "--fill-density", "30%", "--fill-angle", "33.3333333333", "--save", d.file("used.ini")})
+              .status == 0);
+  const std::string ini = slurp(d.file("used.ini"));
+  CHECK(ini.find("\nperimeters = 3\n") != std::string::npos);
+  CHECK(ini.find("\nfill_density = 30%\n") != std::string::npos);
+  CHECK(ini.find("\nfill_angle = 33.3333333333\n") != std::string::npos);
+  REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("2.gcode"), "--load", d.file("used.ini")}).status == 0);
+  CHECK(slurp(d.file("1.gcode")) == slurp(d.file("2.gcode")));
+}
