@@ -6,6 +6,7 @@
 
 #include "core/bias_correction.hpp"
 #include "core/parallel_for.hpp"
+#include "core/point_in_polygon.hpp"
 #include "core/polygon_crossing.hpp"
 #include "core/signed_area.hpp"
 
@@ -35,21 +36,6 @@ std::string to_string(LayerStatus status) {
   }
   return "unknown";
 }
-
-namespace {
-
-bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const auto& a = poly[i];
-    const auto& b = poly[j];
-    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
-}  // namespace
 
 Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
                   const SliceOptions& options) {
@@ -234,7 +220,7 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     int depth = 0;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < layer.contours.size(); ++j) {
-      if (i == j || !inside(layer.contours[j].points, layer.contours[i].points.front())) continue;
+      if (i == j || !point_in_polygon(layer.contours[j].points, layer.contours[i].points.front())) continue;
       ++depth;
       if (std::abs(layer.contours[j].area) < best) {
         best = std::abs(layer.contours[j].area);

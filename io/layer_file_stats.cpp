@@ -3,24 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/point_in_polygon.hpp"
 #include "core/signed_area.hpp"
 
 namespace mlslice {
-
-namespace {
-
-bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[j];
-    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
-}  // namespace
 
 LayerScanStats layer_scan_stats(const FileLayer& layer) {
   LayerScanStats s;
@@ -50,12 +36,12 @@ LayerScanStats layer_scan_stats(const FileLayer& layer) {
     if (p.points.size() >= 3) (p.dir == 1 ? outers : holes).push_back(&p);
   for (const FilePolyline* o : outers) {
     bool encloses = false;
-    for (const FilePolyline* q : outers) encloses |= q != o && inside(o->points, q->points.front());
+    for (const FilePolyline* q : outers) encloses |= q != o && point_in_polygon(o->points, q->points.front());
     if (!encloses) s.inner_area += std::abs(signed_area(o->points));
   }
   for (const FilePolyline* o : holes) {
     bool enclosed = false;
-    for (const FilePolyline* q : holes) enclosed |= q != o && inside(q->points, o->points.front());
+    for (const FilePolyline* q : holes) enclosed |= q != o && point_in_polygon(q->points, o->points.front());
     if (!enclosed) s.inner_area -= std::abs(signed_area(o->points));
   }
   if (s.inner_area > 0 && s.spacing > 0) s.fill_ratio = s.scan_length * s.spacing / s.inner_area;

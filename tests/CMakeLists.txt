@@ -72,5 +72,5 @@ add_dependencies(mlslice_cli_tests mlslice)
 catch_discover_tests(mlslice_cli_tests TEST_PREFIX "cli: ")
 
 # The layering rules of DEVELOPERS.md, checked on the sources.
-add_test(NAME "layering: core, io, toolpath include only what they may"
+add_test(NAME "layering: core, io, toolpath include only what they may; test names"
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

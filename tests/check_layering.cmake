@@ -1,4 +1,5 @@
-# Fails if a folder includes what its layer may not (DEVELOPERS.md, "Layers"):
+# Fails if a folder includes what its layer may not (DEVELOPERS.md, "Layers"), or a test
+# name would be taken for an option (below):
 #   core/      Eigen and the standard library only
 #   toolpath/  core/ and Clipper; never io/ or CGAL
 #   io/        never toolpath/; CGAL only in .cpp files, never in a header
@@ -26,6 +27,16 @@ foreach(f IN LISTS headers)
     if(line MATCHES "CGAL|clipper")
       set(failures "${failures}\n  ${f}: ${line}  (no CGAL or Clipper type in a header)")
     endif()
+  endforeach()
+endforeach()
+
+# Catch2 test names must not start with '-': ctest passes them to the test binary, which
+# takes them for options (a CI run failed that way twice).
+file(GLOB_RECURSE test_sources "${ROOT}/tests/*_test.cpp")
+foreach(f IN LISTS test_sources)
+  file(STRINGS "${f}" lines REGEX "TEST_CASE\\(\"-")
+  foreach(line IN LISTS lines)
+    set(failures "${failures}\n  ${f}: ${line}  (a test name starting with '-')")
   endforeach()
 endforeach()
 

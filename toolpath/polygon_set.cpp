@@ -1,5 +1,6 @@
 #include "toolpath/polygon_set.hpp"
 
+#include "core/point_in_polygon.hpp"
 #include "core/signed_area.hpp"
 
 namespace mlslice {
@@ -33,26 +34,11 @@ std::vector<Polygon> boundaries(const ExPolygons& ps) {
   return out;
 }
 
-namespace {
-
-bool inside_polygon(const Polygon& poly, const Eigen::Vector2d& q) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[j];
-    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
-}  // namespace
-
 bool contains(const ExPolygons& ps, const Eigen::Vector2d& q) {
   for (const ExPolygon& p : ps) {
-    if (p.outer.size() < 3 || !inside_polygon(p.outer, q)) continue;
+    if (p.outer.size() < 3 || !point_in_polygon(p.outer, q)) continue;
     bool in_hole = false;
-    for (const Polygon& h : p.holes) in_hole |= h.size() >= 3 && inside_polygon(h, q);
+    for (const Polygon& h : p.holes) in_hole |= h.size() >= 3 && point_in_polygon(h, q);
     if (!in_hole) return true;
   }
   return false;

@@ -19,13 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void make_inputs(TempDir& d) {
   fs::create_directories(d.file("in"));
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "5000", "-o", d.file("in/a.ply")}).status == 0);
@@ -144,7 +137,7 @@ TEST_CASE("an interrupted run leaves no partial file and exits 128 + signal", "[
   }
 }
 
-TEST_CASE("--progress json: one object a line, stages in order, layers counted to the end", "[cli][batch][progress]") {
+TEST_CASE("progress as JSON: one object a line, stages in order, layers counted to the end", "[cli][batch][progress]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "sphere", "-n", "4000", "-o", d.file("s.ply")}).status == 0);
   const auto r =

@@ -5,16 +5,8 @@
 #include "support/run_command.hpp"
 
 using mlslice::test::run_mlslice;
+using mlslice::test::slurp;
 namespace test = mlslice::test;
-
-namespace {
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
 
 TEST_CASE("help and version for the program and every command", "[cli]") {
   auto r = run_mlslice({"--help"});

@@ -11,13 +11,6 @@ using namespace mlslice::test;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // "key v1 v2 ..." lines of check_gcode.py.
@@ -170,7 +163,7 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
   }
 }
 
-TEST_CASE("--save writes the effective settings; --load of it gives the same G-code", "[cli][gcode][profile]") {
+TEST_CASE("a saved profile (--save) writes the effective settings; --load of it gives the same G-code", "[cli][gcode][profile]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "5000", "-o", d.file("b.ply")}).status == 0);
   REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("1.gcode"), "--layer-height", "0.3", "--perimeters", "3",

@@ -11,14 +11,12 @@
 
 namespace mlslice::test {
 
-namespace {
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
-}  // namespace
 
 CommandResult run_mlslice(const std::vector<std::string>& args) { return run_program(MLSLICE_BINARY, args); }
 

@@ -16,6 +16,9 @@ struct CommandResult {
 // Arguments are passed without a shell (fork/exec), so they need no quoting.
 CommandResult run_mlslice(const std::vector<std::string>& args);
 
+// The bytes of a file ("" if it does not exist).
+std::string slurp(const std::string& path);
+
 // Any program, by absolute path.
 CommandResult run_program(const std::string& program, const std::vector<std::string>& args);
 

@@ -5,18 +5,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/polygons.hpp"
 #include "toolpath/perimeters.hpp"
 #include "toolpath/polygon_ops.hpp"
 
 using namespace mlslice;
-
-namespace {
-Polygon square(double x, double y, double a) { return {{x, y}, {x + a, y}, {x + a, y + a}, {x, y + a}}; }
-Polygon reversed(Polygon p) {
-  std::reverse(p.begin(), p.end());
-  return p;
-}
-}  // namespace
+using test::reversed;
+using test::square;
 
 TEST_CASE("box with a hole: paths inside the part, solid bottom and top, skirt", "[toolpath][fdm]") {
   const ExPolygons ring{{square(90, 90, 20), {reversed(square(97, 97, 6))}}};

@@ -3,16 +3,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "support/polygons.hpp"
 #include "toolpath/polygon_ops.hpp"
 
 using namespace mlslice;
+using test::reversed;
+using test::square;
 
 namespace {
-Polygon square(double x, double y, double a) { return {{x, y}, {x + a, y}, {x + a, y + a}, {x, y + a}}; }
-Polygon reversed(Polygon p) {
-  std::reverse(p.begin(), p.end());
-  return p;
-}
 double total_length(const std::vector<Polyline>& ls) {
   double t = 0;
   for (const auto& l : ls) t += length(l);

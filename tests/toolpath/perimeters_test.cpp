@@ -2,17 +2,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/polygons.hpp"
 #include "toolpath/polygon_ops.hpp"
 
 using namespace mlslice;
-
-namespace {
-Polygon square(double x, double y, double a) { return {{x, y}, {x + a, y}, {x + a, y + a}, {x, y + a}}; }
-Polygon reversed(Polygon p) {
-  std::reverse(p.begin(), p.end());
-  return p;
-}
-}  // namespace
+using test::reversed;
+using test::square;
 
 TEST_CASE("perimeters: the first centre line half a width in, then one bead spacing each", "[toolpath][perimeters]") {
   const double a = 20, w = 0.45, s = bead_spacing(w, 0.2);

@@ -5,14 +5,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "support/polygons.hpp"
+
 using namespace mlslice;
+using test::reversed;
+using test::square;
 
 namespace {
-Polygon square(double x, double y, double a) { return {{x, y}, {x + a, y}, {x + a, y + a}, {x, y + a}}; }
-Polygon reversed(Polygon p) {
-  std::reverse(p.begin(), p.end());
-  return p;
-}
 const double kPi = 3.14159265358979323846;
 }  // namespace
 

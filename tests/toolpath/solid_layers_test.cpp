@@ -2,13 +2,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/polygons.hpp"
 #include "toolpath/polygon_ops.hpp"
 
 using namespace mlslice;
-
-namespace {
-Polygon square(double x, double y, double a) { return {{x, y}, {x + a, y}, {x + a, y + a}, {x, y + a}}; }
-}  // namespace
+using test::reversed;
+using test::square;
 
 TEST_CASE("a box is solid in its top and bottom layers only", "[toolpath][solid]") {
   const std::vector<ExPolygons> box(10, ExPolygons{{square(0, 0, 10), {}}});
