@@ -80,6 +80,25 @@ TEST_CASE("smooth shapes: every layer has the exact number of contours, ζ(z) ag
     for (const SliceContour& c : layers[k].contours) CHECK(simple(c));
 }
 
+TEST_CASE("the tilted torus and the monkey saddle: every layer has ζ(z) contours", "[slice]") {
+  // No exact slice count is coded for these two (tests/support/exact_slices.hpp); ζ(z),
+  // itself checked against the analytic critical points in reeb_graph_test.cpp, is the
+  // reference, planes at their critical heights included.
+  const auto kind = GENERATE(ShapeKind::TorusTilted, ShapeKind::MonkeySaddle);
+  CAPTURE(shape_name(kind));
+  const auto s = test::sampled_surface(kind, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  const std::vector<Layer> layers = slice_fixture(s, a, 0.5);
+  for (const Layer& l : layers) {
+    CAPTURE(l.z, l.z_sliced, l.warnings);
+    CHECK(static_cast<int>(l.contours.size()) == l.zeta);
+    for (const SliceContour& c : l.contours) CHECK(c.outer == (c.area > 0));
+  }
+  for (std::size_t k = 0; k < layers.size(); k += 5)
+    for (const SliceContour& c : layers[k].contours) CHECK(simple(c));
+}
+
 TEST_CASE("sharp-edged shapes: a layer whose count differs from ζ(z) is never silent", "[slice]") {
   // Known limit (docs/slicing.md): next to the boxes' sharp vertical edges the MLS zero set
   // can break, and a few layers do not close. The guarantee check must report each.
