@@ -110,6 +110,11 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
         if (p.size == 0) fail("unknown property type '" + type + "'");
       }
       if (p.name.empty()) fail("property without a name");
+      // A name twice is ambiguous (which one is x?); CGAL's reader then used another one
+      // than ours and called through a null pointer (found by tests/fuzz).
+      for (const PlyProperty& q : header.elements.back().properties)
+        if (q.name == p.name)
+          fail("property '" + p.name + "' declared twice in element '" + header.elements.back().name + "'");
       header.elements.back().properties.push_back(p);
     } else if (word == "end_header") {
       break;

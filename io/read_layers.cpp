@@ -170,10 +170,17 @@ LayerFile read_cli(const std::string& bytes, const std::string& path) {
       if (f.layers.empty()) throw InputError(path + ": $$POLYLINE before the first $$LAYER");
       if (args.size() < 3) throw InputError(path + ": $$POLYLINE needs id, dir and a point count");
       FilePolyline p;
-      p.id = static_cast<int>(number(args[0], path, "$$POLYLINE"));
-      p.dir = static_cast<int>(number(args[1], path, "$$POLYLINE"));
+      // id and dir as integers in range (a cast of 4.4e9 to int is undefined: tests/fuzz).
+      const double id = number(args[0], path, "$$POLYLINE"), dir = number(args[1], path, "$$POLYLINE");
+      if (!(std::abs(id) < 2147483647.0) || id != std::floor(id))
+        throw InputError(path + ": $$POLYLINE id '" + args[0] + "' is not a 32-bit integer");
+      if (dir != 0 && dir != 1 && dir != 2)
+        throw InputError(path + ": $$POLYLINE dir '" + args[1] + "', expected 0, 1 or 2");
+      p.id = static_cast<int>(id);
+      p.dir = static_cast<int>(dir);
       const double n = number(args[2], path, "$$POLYLINE");
-      if (n < 0 || n != std::floor(n) || args.size() != 3 + 2 * static_cast<std::size_t>(n))
+      if (n < 0 || n != std::floor(n) || n > static_cast<double>(args.size()) ||
+          args.size() != 3 + 2 * static_cast<std::size_t>(n))
         throw InputError(path + ": $$POLYLINE promises " + args[2] + " points, has " +
                          std::to_string((args.size() - 3) / 2));
       for (std::size_t k = 3; k + 1 < args.size(); k += 2)
@@ -184,7 +191,8 @@ LayerFile read_cli(const std::string& bytes, const std::string& path) {
       if (f.layers.empty()) throw InputError(path + ": $$HATCHES before the first $$LAYER");
       if (args.size() < 2) throw InputError(path + ": $$HATCHES needs id and a count");
       const double n = number(args[1], path, "$$HATCHES");
-      if (n < 0 || n != std::floor(n) || args.size() != 2 + 4 * static_cast<std::size_t>(n))
+      if (n < 0 || n != std::floor(n) || n > static_cast<double>(args.size()) ||
+          args.size() != 2 + 4 * static_cast<std::size_t>(n))
         throw InputError(path + ": $$HATCHES promises " + args[1] + " segments, has " +
                          std::to_string((args.size() - 2) / 4));
       FileLayer& layer = f.layers.back();

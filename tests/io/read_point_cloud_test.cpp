@@ -145,3 +145,13 @@ TEST_CASE("PLY coordinates must be float or double (found by fuzzing)", "[read][
                                      << std::string(12, '\0');
   CHECK_THROWS_WITH(mlslice::read_point_cloud(f), f + ": the vertex property 'y' is int32, expected float or double");
 }
+
+TEST_CASE("a PLY property declared twice is refused (found by fuzzing)", "[read][ply]") {
+  mlslice::test::TempDir d;
+  const std::string f = d.file("twice.ply");
+  std::ofstream(f, std::ios::binary) << "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                                        "property float y\nproperty float z\nproperty float ny\nproperty uchar ny\n"
+                                        "end_header\n"
+                                     << std::string(17, '\0');
+  CHECK_THROWS_WITH(mlslice::read_point_cloud(f), f + ":8: property 'ny' declared twice in element 'vertex'");
+}

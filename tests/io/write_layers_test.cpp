@@ -124,4 +124,13 @@ TEST_CASE("damaged layer files are refused with the byte or record", "[layers]")
   const std::int32_t big = 0x7fffffff;
   std::memcpy(&huge[at + 2 + 8], &big, 4);  // the first polyline's point count
   CHECK_THROWS_AS(read_layer_file(d.write("huge.cli", huge)), InputError);
+  // Found by fuzzing: an id beyond 32 bits (its cast to int was undefined), a bad dir, a
+  // point count of 1e300.
+  const std::string head = "$$HEADERSTART\n$$ASCII\n$$UNITS/1\n$$HEADEREND\n$$GEOMETRYSTART\n$$LAYER/0.1\n";
+  const auto id = d.write("id.cli", head + "$$POLYLINE/4416170000,1,2,0,0,1,1\n");
+  CHECK_THROWS_WITH(read_layer_file(id), id + ": $$POLYLINE id '4416170000' is not a 32-bit integer");
+  const auto dir = d.write("dir.cli", head + "$$POLYLINE/1,7,2,0,0,1,1\n");
+  CHECK_THROWS_WITH(read_layer_file(dir), dir + ": $$POLYLINE dir '7', expected 0, 1 or 2");
+  const auto n = d.write("n.cli", head + "$$POLYLINE/1,1,1e300,0,0\n");
+  CHECK_THROWS_WITH(read_layer_file(n), n + ": $$POLYLINE promises 1e300 points, has 1");
 }
