@@ -72,6 +72,7 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
     if (word == "format") {
       std::string enc, version;
       in >> enc >> version;
+      if (saw_format) fail("a second format line");
       if (enc == "ascii")
         header.encoding = PlyEncoding::Ascii;
       else if (enc == "binary_little_endian")
@@ -89,6 +90,12 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
           count.size() > 19)
         fail("bad element line '" + line + "', expected 'element <name> <count>'");
       e.count = std::stoull(count);
+      std::string extra;
+      if (in >> extra) fail("bad element line '" + line + "', expected 'element <name> <count>'");
+      // Two elements of one name (two vertex lists) are ambiguous; CGAL's reader took the
+      // other one than ours (found by tests/fuzz).
+      for (const PlyElement& other : header.elements)
+        if (other.name == e.name) fail("element '" + e.name + "' declared twice");
       header.elements.push_back(e);
     } else if (word == "property") {
       if (header.elements.empty()) fail("property before any element");

@@ -11,6 +11,9 @@ seconds=${1:-60}
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMLSLICE_BUILD_FUZZ=ON \
   -DMLSLICE_BUILD_TESTS=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_ply fuzz_xyz fuzz_cli fuzz_slc >/dev/null
+# A fresh corpus from the seeds and a fixed libFuzzer seed, so that a run here explores as
+# CI's does (time-bounded runs still differ in how far they get).
+rm -rf build-fuzz/corpus
 mkdir -p build-fuzz/corpus
 status=0 passed=0 failed=0
 for format in ply xyz cli slc; do
@@ -22,7 +25,7 @@ for format in ply xyz cli slc; do
     xyz) cp tests/data/bad/*.xyz "$corpus"/ ;;
   esac
   log=build-fuzz/fuzz-$format.log
-  if build-fuzz/bin/fuzz_$format "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if build-fuzz/bin/fuzz_$format "$corpus" -max_total_time="$seconds" -seed=1 -timeout=10 -rss_limit_mb=2048 \
        -max_len=65536 -print_final_stats=1 -artifact_prefix=build-fuzz/finding-$format- >"$log" 2>&1; then
     result=ok
     passed=$((passed + 1))

@@ -155,3 +155,13 @@ TEST_CASE("a PLY property declared twice is refused (found by fuzzing)", "[read]
                                      << std::string(17, '\0');
   CHECK_THROWS_WITH(mlslice::read_point_cloud(f), f + ":8: property 'ny' declared twice in element 'vertex'");
 }
+
+TEST_CASE("a PLY element declared twice is refused (found by fuzzing)", "[read][ply]") {
+  mlslice::test::TempDir d;
+  const std::string f = d.file("twice.ply");
+  std::ofstream(f, std::ios::binary) << "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                                        "property float y\nproperty float z\nelement vertex 1\nproperty uchar x\n"
+                                        "end_header\n"
+                                     << std::string(13, '\0');
+  CHECK_THROWS_WITH(mlslice::read_point_cloud(f), f + ":7: element 'vertex' declared twice");
+}
