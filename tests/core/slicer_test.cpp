@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <memory>
 
 #include "support/exact_slices.hpp"
 #include "support/fixtures.hpp"
@@ -42,6 +43,24 @@ std::vector<Layer> slice_fixture(const test::SampledSurface& s, const MorseAnaly
   return slice_layers(*s.surface, a, HeightFunction{}, z, o);
 }
 
+// A fixture sampled (20k points), analysed and sliced every `step` mm plus its critical
+// heights. Built in place and held by pointer: the surface refers to the cloud, which
+// must not move.
+struct SlicedShape {
+  SlicedShape(ShapeKind kind, double step) : s(test::sampled_surface(kind, 20000)) {
+    a = analyse_morse(*s.surface, MorseOptions{});
+    REQUIRE(a.failures.empty());
+    layers = slice_fixture(s, a, step);
+  }
+  test::SampledSurface s;
+  MorseAnalysis a;
+  std::vector<Layer> layers;
+};
+
+std::unique_ptr<SlicedShape> slice_shape(ShapeKind kind, double step) {
+  return std::make_unique<SlicedShape>(kind, step);
+}
+
 bool used_region_boundary(const Layer& l) {
   for (const auto& w : l.warnings)
     if (w.find("its boundary is used") != std::string::npos) return true;
@@ -53,10 +72,10 @@ bool used_region_boundary(const Layer& l) {
 TEST_CASE("smooth shapes: every layer has the exact number of contours, ζ(z) agrees", "[slice]") {
   const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusFlat, ShapeKind::TorusStanding, ShapeKind::DoubleTorus);
   CAPTURE(shape_name(kind));
-  const auto s = test::sampled_surface(kind, 20000);
-  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
-  REQUIRE(a.failures.empty());
-  const std::vector<Layer> layers = slice_fixture(s, a, 0.5);
+  const auto sliced = slice_shape(kind, 0.5);
+  const test::SampledSurface& s = sliced->s;
+  const MorseAnalysis& a = sliced->a;
+  const std::vector<Layer>& layers = sliced->layers;
   for (const Layer& l : layers) {
     CAPTURE(l.z, l.z_sliced, l.warnings);
     CHECK(static_cast<int>(l.contours.size()) == l.zeta);
@@ -86,10 +105,8 @@ TEST_CASE("the tilted torus and the monkey saddle: every layer has ζ(z) contour
   // reference, planes at their critical heights included.
   const auto kind = GENERATE(ShapeKind::TorusTilted, ShapeKind::MonkeySaddle);
   CAPTURE(shape_name(kind));
-  const auto s = test::sampled_surface(kind, 20000);
-  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
-  REQUIRE(a.failures.empty());
-  const std::vector<Layer> layers = slice_fixture(s, a, 0.5);
+  const auto sliced = slice_shape(kind, 0.5);
+  const std::vector<Layer>& layers = sliced->layers;
   for (const Layer& l : layers) {
     CAPTURE(l.z, l.z_sliced, l.warnings);
     CHECK(static_cast<int>(l.contours.size()) == l.zeta);
@@ -100,14 +117,14 @@ TEST_CASE("the tilted torus and the monkey saddle: every layer has ζ(z) contour
 }
 
 TEST_CASE("sharp-edged shapes: a layer whose count differs from ζ(z) is never silent", "[slice]") {
-  // Known limit (docs/slicing.md): next to the boxes' sharp vertical edges the MLS zero set
-  // can break, and a few layers do not close. The guarantee check must report each.
+  // Next to the boxes' sharp vertical edges the MLS zero set breaks (docs/slicing.md); the
+  // pieces are closed across the gap. Any layer that still differed would have to be
+  // reported: the guarantee check, never a silent mismatch.
   const auto kind = GENERATE(ShapeKind::Box, ShapeKind::BoxWithHole);
   CAPTURE(shape_name(kind));
-  const auto s = test::sampled_surface(kind, 20000);
-  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
-  REQUIRE(a.failures.empty());
-  const std::vector<Layer> layers = slice_fixture(s, a, 0.25);
+  const auto sliced = slice_shape(kind, 0.25);
+  const test::SampledSurface& s = sliced->s;
+  const std::vector<Layer>& layers = sliced->layers;
   std::size_t mismatches = 0;
   for (const Layer& l : layers) {
     CAPTURE(l.z, l.warnings);
