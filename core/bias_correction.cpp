@@ -18,15 +18,17 @@ constexpr double kFitZero = 0.6, kFitFull = 0.75;
 
 BiasEstimate mls_bias(const MlsSurface& surface, const Eigen::Vector3d& x, double max_offset_factor) {
   BiasEstimate b;
-  const MlsSample e = surface.evaluate(x, MlsOrder::Gradient);
+  // One neighbour query serves both g's gradient and the moments below.
+  thread_local std::vector<std::uint32_t> nb;
+  surface.neighbours(x, nb);
+  const MlsSample e = evaluate_mls<double>(x, nb, surface.cloud().points, surface.cloud().normals, surface.kernel(),
+                                           MlsOrder::Gradient);
   const double gn = e.grad.norm();
   if (e.status != MlsStatus::Ok || !(gn > 0.0)) return b;
   b.normal = e.grad / gn;
   // Tangent frame (e1, e2) at x; the sample normals are turned to agree with b.normal.
   const Eigen::Vector3d e1 = b.normal.unitOrthogonal(), e2 = b.normal.cross(e1);
   const double orient = e.n.dot(b.normal) < 0 ? -1.0 : 1.0;
-  thread_local std::vector<std::uint32_t> nb;
-  surface.neighbours(x, nb);
   const auto kc = surface.kernel().constants<double>();
   const auto& pts = surface.cloud().points;
   const auto& nrm = surface.cloud().normals;
