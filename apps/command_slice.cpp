@@ -91,7 +91,8 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
   for (const Layer& l : layers) {
     mismatches += l.status == LayerStatus::Mismatch;
     j.begin_object();
-    j.field("z", l.z).field("z_sliced", l.z_sliced).field("contours", l.contours.size()).field("zeta", l.zeta);
+    j.field("z", l.z).field("z_sliced", l.z_sliced).field("saddles", l.saddles);
+    j.field("contours", l.contours.size()).field("zeta", l.zeta);
     j.field("vertices", l.vertices).field("status", to_string(l.status)).field("bias_shift", l.bias_shift);
     if (!l.warnings.empty()) j.field("warnings", l.warnings);
     j.end_object();

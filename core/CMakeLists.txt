@@ -19,6 +19,7 @@ add_library(mlslice_core
   random.cpp
   rasterize.cpp
   reeb_graph.cpp
+  saddle_contours.cpp
   slicer.cpp
   spatial_sort.cpp
   uniform_grid_index.cpp

@@ -44,9 +44,16 @@ namespace {
 
 Eigen::Vector3d tangent(const Eigen::Vector3d& d, const Eigen::Vector3d& grad) { return d.cross(grad).normalized(); }
 
-// One direction of marching. Returns true if the loop closed on `start`.
-bool march_one_way(const MlsSurface& surface, const SlicePlane& plane, const PlanePoint& start, double sign,
-                   const MarchOptions& o, std::vector<Eigen::Vector3d>& out) {
+double distance_to_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+MarchResult march_one_way(const MlsSurface& surface, const SlicePlane& plane, const PlanePoint& start, double sign,
+                          const MarchOptions& o, std::vector<Eigen::Vector3d>& out) {
   const double h = surface.h();
   const double s_max = o.max_step_factor * h;
   const double s_min = std::min(o.chord_tol, 0.05 * h);
@@ -55,6 +62,10 @@ bool march_one_way(const MlsSurface& surface, const SlicePlane& plane, const Pla
   Eigen::Vector3d t = sign * tangent(d, start.grad);
   double s = 0.25 * s_max;
   double travelled = 0;
+  // A start next to a saddle on the plane (a branch leaving it) closes at the saddle, not on
+  // itself: the loop's arriving branch passes close by.
+  bool may_close = true;
+  for (const Eigen::Vector3d& p : plane.saddles) may_close &= (p - start.x).norm() > 4.0 * plane.stop_radius;
   while (out.size() < o.max_points) {
     // Predictor along the tangent, corrector back onto plane ∩ surface.
     PlanePoint next;
@@ -98,24 +109,26 @@ bool march_one_way(const MlsSurface& surface, const SlicePlane& plane, const Pla
           break;
         }
       }
-      if (!accepted) return false;
+      if (!accepted) return {MarchEnd::Lost, -1};
     }
+    // Paper Figure 5: at a saddle on the plane t_p vanishes; marching stops next to it.
+    for (std::size_t k = 0; k < plane.saddles.size(); ++k)
+      if (distance_to_segment(x, next.x, plane.saddles[k]) < plane.stop_radius)
+        return {MarchEnd::AtSaddle, static_cast<int>(k)};
     const double chord = (next.x - x).norm();
     travelled += chord;
     // Closing: back within one step of the start, heading towards it, after a detour.
     const Eigen::Vector3d to_start = start.x - next.x;
-    if (travelled > 3 * s_min && to_start.norm() <= std::max(s, chord) && to_start.dot(t_next) > 0 &&
+    if (may_close && travelled > 3 * s_min && to_start.norm() <= std::max(s, chord) && to_start.dot(t_next) > 0 &&
         travelled > 2.0 * to_start.norm() + 2 * s_min) {
-      return true;
+      return {MarchEnd::Closed, -1};
     }
     out.push_back(next.x);
     x = next.x;
     t = t_next;
   }
-  return false;
+  return {MarchEnd::Lost, -1};
 }
-
-}  // namespace
 
 Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const Eigen::Vector3d& seed,
                       const MarchOptions& options) {
@@ -123,7 +136,7 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
   const PlanePoint start = refine_on_plane(surface, plane, seed);
   if (start.status != PlanePointStatus::Ok) return c;
   std::vector<Eigen::Vector3d> forward{start.x};
-  if (march_one_way(surface, plane, start, 1.0, options, forward)) {
+  if (march_one_way(surface, plane, start, 1.0, options, forward).end == MarchEnd::Closed) {
     c.status = ContourStatus::Closed;
     c.points = std::move(forward);
   } else {
@@ -151,7 +164,8 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
 }
 
 std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlane& plane,
-                                      const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open) {
+                                      const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open,
+                                      const std::vector<Contour>& known) {
   const double h = surface.h();
   std::vector<Contour> found;
   open = 0;
@@ -160,6 +174,20 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
   std::vector<Eigen::Vector3d> marched;
   std::unique_ptr<UniformGridIndex> marched_index;
   std::vector<std::uint32_t> hits;
+  auto remember = [&](const Contour& c) {
+    // Vertices at most 0.5 h apart so that the grid test sees every part of the contour.
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const Eigen::Vector3d& a = c.points[i];
+      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
+      const int pieces = 1 + static_cast<int>((b - a).norm() / (0.25 * h));
+      for (int k = 0; k < pieces; ++k) marched.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+    }
+    marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h);
+  };
+  for (const Contour& c : known) {
+    found.push_back(c);
+    remember(c);
+  }
   for (const Eigen::Vector3d& seed : seeds) {
     if (marched_index) {
       marched_index->radius_search(seed, 0.5 * h, hits);
@@ -177,15 +205,8 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
     // into an artefact sheet of the MLS surface at a sharp edge; it is not counted as a
     // boundary of the entity (but remembered, so that its seeds are not tried again).
     if (c.status == ContourStatus::Open) ++open;
-    // Vertices at most 0.5 h apart so that the grid test sees every part of the contour.
-    for (std::size_t i = 0; i < c.points.size(); ++i) {
-      const Eigen::Vector3d& a = c.points[i];
-      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
-      const int pieces = 1 + static_cast<int>((b - a).norm() / (0.25 * h));
-      for (int k = 0; k < pieces; ++k) marched.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
-    }
+    remember(c);
     found.push_back(std::move(c));
-    marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h);
   }
   found.erase(
       std::remove_if(found.begin(), found.end(), [](const Contour& c) { return c.status != ContourStatus::Closed; }),
@@ -198,13 +219,7 @@ double distance_to_contour(const Contour& c, const Eigen::Vector3d& p) {
   const std::size_t n = c.points.size();
   if (n == 1) return (c.points[0] - p).norm();
   const std::size_t segments = c.status == ContourStatus::Closed ? n : n - 1;
-  for (std::size_t i = 0; i < segments; ++i) {
-    const Eigen::Vector3d& a = c.points[i];
-    const Eigen::Vector3d& b = c.points[(i + 1) % n];
-    const Eigen::Vector3d ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    best = std::min(best, (a + t * ab - p).norm());
-  }
+  for (std::size_t i = 0; i < segments; ++i) best = std::min(best, distance_to_segment(c.points[i], c.points[(i + 1) % n], p));
   return best;
 }
 

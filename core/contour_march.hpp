@@ -13,8 +13,14 @@
 namespace mlslice {
 
 struct SlicePlane {
+  SlicePlane() = default;
+  SlicePlane(const HeightFunction& f_, double height_) : f(f_), height(height_) {}
   HeightFunction f;
   double height = 0.0;
+  // Non-degenerate saddles lying on the plane (paper Figure 5): marching "naturally stops
+  // when it reaches sufficiently close to" one of them, here within `stop_radius` (mm).
+  std::vector<Eigen::Vector3d> saddles;
+  double stop_radius = 0.0;
 };
 
 struct MarchOptions {
@@ -39,6 +45,20 @@ PlanePoint refine_on_plane(const MlsSurface& surface, const SlicePlane& plane, c
 
 enum class ContourStatus { Closed, Open, Failed };
 
+enum class MarchEnd { Closed, AtSaddle, Lost };
+
+struct MarchResult {
+  MarchEnd end = MarchEnd::Lost;
+  int saddle = -1;  // AtSaddle: the index into plane.saddles
+};
+
+// One direction of marching from `start` (on plane ∩ surface) along sign · t_p, appending
+// the vertices after `start` to `out`: until the loop closes on `start`, a step comes
+// within plane.stop_radius of one of plane.saddles (that step is not taken), or no step
+// can be taken (Lost).
+MarchResult march_one_way(const MlsSurface& surface, const SlicePlane& plane, const PlanePoint& start, double sign,
+                          const MarchOptions& options, std::vector<Eigen::Vector3d>& out);
+
 struct Contour {
   ContourStatus status = ContourStatus::Failed;
   std::vector<Eigen::Vector3d> points;  // closed: first point not repeated
@@ -55,10 +75,12 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
                       const MarchOptions& options = {});
 
 // Marches a contour from each seed that does not lie on a contour already marched (within
-// 0.5 h), in seed order. Returns the closed contours; pieces that do not close (the plane
-// touches a critical point, or an artefact sheet near a sharp edge) are counted in `open`.
+// 0.5 h) or on one of `known`, in seed order. Returns `known` followed by the closed
+// contours marched; pieces that do not close (the plane touches a critical point, or an
+// artefact sheet near a sharp edge) are counted in `open`.
 std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlane& plane,
-                                      const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open);
+                                      const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open,
+                                      const std::vector<Contour>& known = {});
 
 // Distance from p to the polyline (closed contours include the closing segment).
 double distance_to_contour(const Contour& c, const Eigen::Vector3d& p);

@@ -8,6 +8,7 @@
 #include "core/parallel_for.hpp"
 #include "core/point_in_polygon.hpp"
 #include "core/polygon_crossing.hpp"
+#include "core/saddle_contours.hpp"
 #include "core/signed_area.hpp"
 
 namespace mlslice {
@@ -37,41 +38,57 @@ std::string to_string(LayerStatus status) {
   return "unknown";
 }
 
-Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
-                  const SliceOptions& options) {
+namespace {
+
+// Slices the plane at height zs (the layer's z, or a height moved off a critical one).
+// `on_plane`: the non-degenerate saddles the plane passes through (paper Figure 5).
+Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
+                  double zs, const std::vector<const CriticalPoint*>& on_plane, const SliceOptions& options) {
   const MarchOptions& march = options.march;
   Layer layer;
   layer.z = z;
   const double h = surface.h();
   const auto& ents = analysis.entities.entities;
-  // Departure from the paper: a plane exactly through a critical point would cut a
-  // figure-8 or a flat face, not simple closed curves; the paper merges sub-contours there
-  // (Figure 5). We slice 1e-3 h above the critical height instead, which gives the simple
-  // contours just above the event (a degenerate maximum: nothing; a degenerate minimum:
-  // its boundary) and moves no vertex by more than that.
-  // An ordinary minimum is passed downward instead (its slice just above is a dot-sized
-  // loop; just below, nothing), so that an extremum never leaves a contour smaller than
-  // the chord tolerance.
-  double zs = z;
-  for (int pass = 0; pass < 4; ++pass) {
-    bool moved = false;
-    for (const CriticalPoint& e : ents)
-      if (std::abs(e.height - zs) < 1e-3 * h) {
-        const bool down = e.type == CriticalType::Min && !e.degenerate;
-        zs = e.height + (down ? -1e-3 : 1e-3) * h;
-        moved = true;
-      }
-    if (!moved) break;
-  }
   layer.z_sliced = zs;
-  layer.zeta = contour_count(ents, zs);
-  const SlicePlane plane{f, zs};
+  layer.saddles = static_cast<int>(on_plane.size());
+  // ζ on a plane through saddles counts the loops pinched at them: those just below a top
+  // saddle and just above a bottom one (core/saddle_contours.hpp).
+  layer.zeta = 0;
+  for (const CriticalPoint& e : ents) {
+    const bool on = std::find(on_plane.begin(), on_plane.end(), &e) != on_plane.end();
+    if (on ? e.type == CriticalType::BottomSaddle : e.height < zs) layer.zeta += e.delta_contours;
+  }
+  SlicePlane plane{f, zs};
+  std::vector<Contour> through_saddles;
+  std::vector<Eigen::Vector3d> pinch;
+  if (!on_plane.empty()) {
+    std::vector<PlaneSaddle> saddles;
+    for (const CriticalPoint* e : on_plane)
+      saddles.push_back({e->position + (zs - f(e->position)) * f.d, e->normal, e->type == CriticalType::TopSaddle});
+    SaddleContours sc = march_through_saddles(surface, plane, saddles, march);
+    if (!sc.ok) {
+      layer.status = LayerStatus::Mismatch;
+      layer.warnings.push_back("z = " + std::to_string(z) + ": marching through the saddle(s) on the plane failed: " +
+                               sc.failure);
+      return layer;
+    }
+    through_saddles = std::move(sc.loops);
+    pinch = std::move(sc.pinch);
+    plane.saddles = pinch;
+    plane.stop_radius = 0.75 * sc.radius;
+  }
   // Seeds: where each Reeb arc crosses the plane (its polyline runs downward).
   std::vector<Eigen::Vector3d> seeds;
   for (const GraphArc& arc : analysis.reeb.arcs) {
     const double top = ents[static_cast<std::size_t>(arc.upper)].height;
     const double bottom = ents[static_cast<std::size_t>(arc.lower)].height;
     if (!(bottom < zs && zs < top)) continue;
+    bool at_saddle = false;  // its crossing is the saddle itself, already marched through
+    for (const CriticalPoint* e : on_plane) {
+      const auto index = static_cast<int>(e - ents.data());
+      at_saddle |= index == arc.upper || index == arc.lower;
+    }
+    if (at_saddle) continue;
     const auto& p = arc.polyline;
     for (std::size_t i = 1; i < p.size(); ++i) {
       const double a = f(p[i - 1]), b = f(p[i]);
@@ -81,7 +98,7 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       }
     }
   }
-  std::vector<Contour> contours = march_from_seeds(surface, plane, seeds, march, layer.open_pieces);
+  std::vector<Contour> contours = march_from_seeds(surface, plane, seeds, march, layer.open_pieces, through_saddles);
   // Paper, "When slicing plane contains degenerate region": next to a degenerate entity
   // (between it and the plane where its boundary contours were found, the band where the
   // MLS surface rounds a sharp edge and marching may not close) the entity's boundary is
@@ -131,7 +148,7 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     std::vector<Eigen::Vector3d> more = seeds;
     for (const auto& [d, i] : near) more.push_back(cloud.points[i]);
     int open = 0;
-    std::vector<Contour> again = march_from_seeds(surface, plane, more, march, open);
+    std::vector<Contour> again = march_from_seeds(surface, plane, more, march, open, through_saddles);
     std::ostringstream w;
     w << "z = " << z << ": " << contours.size() << " contour(s) from the Reeb graph's seeds, ζ = " << layer.zeta;
     std::vector<Contour> with_regions = again;
@@ -145,6 +162,10 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       again = std::move(with_regions);
       for (std::string& n : notes) layer.warnings.push_back(std::move(n));
       w << "; recovered with the degenerate entities' boundaries";
+    } else if (!on_plane.empty()) {
+      // The caller slices just above the saddle instead.
+      layer.status = LayerStatus::Mismatch;
+      w << "; " << again.size() << " with seeds from every sample near the plane";
     } else {
       // Last resort: a plane a little higher or lower (0.1 h, 0.25 h) that passes no
       // critical height, where marching closes (next to a sharp vertical edge the MLS zero
@@ -190,6 +211,21 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     }
     return out;
   };
+  // Loops through a saddle share its point (they touch there, and do not cross): the
+  // crossing test leaves those vertices out.
+  std::vector<Eigen::Vector2d> pinch_flat;
+  for (const Eigen::Vector3d& p : pinch) pinch_flat.emplace_back(p.dot(u), p.dot(v));
+  auto without_pinch = [&](std::vector<std::vector<Eigen::Vector2d>> polys) {
+    for (auto& poly : polys)
+      poly.erase(std::remove_if(poly.begin(), poly.end(),
+                                [&](const Eigen::Vector2d& p) {
+                                  for (const Eigen::Vector2d& q : pinch_flat)
+                                    if ((p - q).norm() < 1e-9 * h) return true;
+                                  return false;
+                                }),
+                 poly.end());
+    return polys;
+  };
   std::vector<std::vector<Eigen::Vector2d>> flat = in_plane(contours);
   if (options.bias_correction) {
     // Departure from the paper: the MLS zero set lies about κ h²/2 inside curved parts of
@@ -199,7 +235,7 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     std::vector<Contour> moved = contours;
     const BiasCorrectionStats st = correct_bias(surface, plane, moved);
     std::vector<std::vector<Eigen::Vector2d>> moved_flat = in_plane(moved);
-    if (!polygons_cross(moved_flat) || polygons_cross(flat)) {
+    if (!polygons_cross(without_pinch(moved_flat)) || polygons_cross(without_pinch(flat))) {
       flat = std::move(moved_flat);
       layer.bias_shift = st.max_shift;
     } else {
@@ -236,6 +272,60 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
         << " by nesting (normals pointing inward?)";
       layer.warnings.push_back(w.str());
     }
+  }
+  return layer;
+}
+
+}  // namespace
+
+Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
+                  const SliceOptions& options) {
+  const double h = surface.h();
+  const auto& ents = analysis.entities.entities;
+  // A plane within 1e-3 h of non-degenerate saddles only is put through them (their mean
+  // height: symmetric shapes have several at one height) and sliced as the paper's
+  // Figure 5 does: sub-contours merged at the saddles (core/saddle_contours.hpp).
+  std::vector<const CriticalPoint*> on_plane;
+  bool other = false;
+  double sum = 0.0;
+  for (const CriticalPoint& e : ents) {
+    if (std::abs(e.height - z) >= 1e-3 * h) continue;
+    if (!e.degenerate && (e.type == CriticalType::TopSaddle || e.type == CriticalType::BottomSaddle)) {
+      on_plane.push_back(&e);
+      sum += e.height;
+    } else {
+      other = true;
+    }
+  }
+  std::string through_saddle_warning;
+  if (!on_plane.empty() && !other) {
+    Layer layer = slice_plane(surface, analysis, f, z, sum / static_cast<double>(on_plane.size()), on_plane, options);
+    if (layer.status != LayerStatus::Mismatch) return layer;
+    through_saddle_warning = layer.warnings.empty() ? std::string() : layer.warnings.front();
+  }
+  // Departure from the paper: a plane exactly through an extremum would cut a point, and one
+  // through a degenerate entity a flat face; where marching through a saddle fails, a
+  // figure-8 that cannot be merged. We slice 1e-3 h above the critical height instead,
+  // which gives the simple contours just above the event (a degenerate maximum: nothing; a
+  // degenerate minimum: its boundary) and moves no vertex by more than that.
+  // An ordinary minimum is passed downward instead (its slice just above is a dot-sized
+  // loop; just below, nothing), so that an extremum never leaves a contour smaller than
+  // the chord tolerance.
+  double zs = z;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool moved = false;
+    for (const CriticalPoint& e : ents)
+      if (std::abs(e.height - zs) < 1e-3 * h) {
+        const bool down = e.type == CriticalType::Min && !e.degenerate;
+        zs = e.height + (down ? -1e-3 : 1e-3) * h;
+        moved = true;
+      }
+    if (!moved) break;
+  }
+  Layer layer = slice_plane(surface, analysis, f, z, zs, {}, options);
+  if (!through_saddle_warning.empty()) {
+    layer.warnings.insert(layer.warnings.begin(), through_saddle_warning + "; sliced 1e-3 h above the saddle instead");
+    if (layer.status == LayerStatus::Ok) layer.status = LayerStatus::Recovered;
   }
   return layer;
 }

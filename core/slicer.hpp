@@ -27,7 +27,8 @@ std::string to_string(LayerStatus status);
 
 struct Layer {
   double z = 0.0;         // the requested height
-  double z_sliced = 0.0;  // the height sliced (moved off a critical height, see slicer.cpp)
+  double z_sliced = 0.0;  // the height sliced (put through saddles, or moved off a critical height: slicer.cpp)
+  int saddles = 0;        // non-degenerate saddles on the plane, marched through (paper Figure 5)
   int zeta = 0;           // ζ(z_sliced) from the Reeb graph
   LayerStatus status = LayerStatus::Ok;
   std::vector<SliceContour> contours;

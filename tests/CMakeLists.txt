@@ -19,6 +19,7 @@ add_executable(mlslice_core_tests
   core/polygon_crossing_test.cpp
   core/rasterize_test.cpp
   core/reeb_graph_test.cpp
+  core/saddle_contours_test.cpp
   core/slicer_test.cpp
   core/spatial_sort_test.cpp
   core/uniform_grid_index_test.cpp

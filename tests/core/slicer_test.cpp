@@ -185,14 +185,21 @@ TEST_CASE("the trefoil tube of the paper's Figure 8: a slice through no critical
   REQUIRE(saddle != nullptr);
   SliceOptions o;
   o.march.chord_tol = 0.01;
-  const auto layers = slice_layers(*s.surface, a, HeightFunction{}, {0.0, saddle->height}, o);
+  const auto layers = slice_layers(*s.surface, a, HeightFunction{}, {0.0}, o);
   // z = 0: no critical point; the exact slice has 6 contours (the paper's six seeds).
   CHECK(test::exact_contours(ShapeKind::TrefoilTube, 0.0) == 6);
   CHECK(layers[0].contours.size() == 6);
   CHECK(layers[0].zeta == 6);
-  // Exactly through a top saddle: sliced just above it, where its two contours have merged.
-  CHECK(layers[1].z_sliced > saddle->height);
-  CHECK(static_cast<int>(layers[1].contours.size()) == layers[1].zeta);
-  CHECK(static_cast<int>(layers[1].contours.size()) ==
-        test::exact_contours(ShapeKind::TrefoilTube, saddle->height + 0.3));
+  // Exactly through a top saddle (the paper's z = 1.83): sliced through it, the two
+  // contours merging there marched up to the saddle and joined at it (Figure 5), as many
+  // contours as just below. The lowest of the three top saddles is taken: on the sampled
+  // knot they lie within 0.03 mm of each other, and the exact slice just below all three
+  // has the six contours.
+  for (const CriticalPoint& e : a.entities.entities)
+    if (e.type == CriticalType::TopSaddle && e.height < saddle->height) saddle = &e;
+  const Layer through = slice_layer(*s.surface, a, HeightFunction{}, saddle->height, o);
+  CHECK(through.z_sliced == saddle->height);
+  CHECK(through.saddles == 1);
+  CHECK(static_cast<int>(through.contours.size()) == through.zeta);
+  CHECK(static_cast<int>(through.contours.size()) == test::exact_contours(ShapeKind::TrefoilTube, saddle->height - 0.3));
 }
