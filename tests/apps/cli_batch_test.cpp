@@ -162,3 +162,32 @@ TEST_CASE("progress as JSON: one object a line, stages in order, layers counted 
   const auto bad = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("u.cli"), "--progress", "fancy"});
   CHECK(bad.err == "error: --progress: 'fancy', expected auto, bar, json or none\n");
 }
+
+TEST_CASE("progress bar: stage, layer k of n and ETA on one redrawn line, cleared at the end", "[cli][batch][progress]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "4000", "-o", d.file("s.ply")}).status == 0);
+  // Forced (stderr not a terminal here).
+  const auto r =
+      run_mlslice({"slice", d.file("s.ply"), "-o", d.file("s.cli"), "--layer-height", "1", "--progress", "bar"});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("\rs.ply") != std::string::npos);
+  CHECK(r.err.find("slicing") != std::string::npos);
+  CHECK(r.err.find("   20/20    [##############################] ETA") != std::string::npos);
+  CHECK(r.err.find('\n') == std::string::npos);  // redrawn in place, never a new line
+  CHECK(r.err.substr(r.err.size() - 2) == " \r");  // the last redraw clears the line
+  // auto: nothing when stderr is not a terminal ...
+  const auto quiet = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("t.cli"), "--layer-height", "1"});
+  CHECK(quiet.err.empty());
+  // ... and the bar on a pseudo-terminal (util-linux script, in Debian's essential set).
+  if (!fs::exists("/usr/bin/script")) {
+    WARN("no /usr/bin/script: the terminal case is not run");
+    return;
+  }
+  const std::string command =
+      std::string("'") + MLSLICE_BINARY + "' slice '" + d.file("s.ply") + "' -o '" + d.file("u.cli") + "' --layer-height 1";
+  const auto tty = run_program("/usr/bin/script", {"-qfec", command, "/dev/null"});
+  CHECK(tty.status == 0);
+  CHECK(tty.out.find("slicing") != std::string::npos);
+  CHECK(tty.out.find("ETA") != std::string::npos);
+  CHECK(fs::exists(d.file("u.cli")));
+}
