@@ -10,18 +10,11 @@
 #include "core/slicer.hpp"
 #include "support/exact_slices.hpp"
 #include "support/fixtures.hpp"
+#include "support/segments.hpp"
 
 using namespace mlslice;
 
 namespace {
-
-bool proper_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                  const Eigen::Vector2d& d) {
-  auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
-  };
-  return orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
-}
 
 // Proper crossings between any two edges of the layer (touching at a shared vertex is not
 // one): loops through a saddle share that vertex and must not cross anywhere.
@@ -33,7 +26,7 @@ int crossings(const Layer& l) {
   int n = 0;
   for (std::size_t i = 0; i < edges.size(); ++i)
     for (std::size_t j = i + 1; j < edges.size(); ++j)
-      n += proper_cross(edges[i].first, edges[i].second, edges[j].first, edges[j].second);
+      n += test::segments_cross(edges[i].first, edges[i].second, edges[j].first, edges[j].second);
   return n;
 }
 

@@ -9,26 +9,18 @@
 
 #include "support/exact_slices.hpp"
 #include "support/fixtures.hpp"
+#include "support/segments.hpp"
 
 using namespace mlslice;
 
 namespace {
-
-bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                    const Eigen::Vector2d& d) {
-  auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
-  };
-  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  return o1 * o2 < 0 && o3 * o4 < 0;
-}
 
 bool simple(const SliceContour& c) {
   const std::size_t n = c.points.size();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;
-      if (segments_cross(c.points[i], c.points[(i + 1) % n], c.points[j], c.points[(j + 1) % n])) return false;
+      if (test::segments_cross(c.points[i], c.points[(i + 1) % n], c.points[j], c.points[(j + 1) % n])) return false;
     }
   return true;
 }
