@@ -169,7 +169,7 @@ int run_slice(const Args& args) {
       "island-overlap", po::value(&hatch.island_overlap)->default_value(0.1), "mm (checkerboard)")(
       "island-seed", po::value(&hatch.seed)->default_value(1), "seed of the islands' shuffled order")(
       "scan-order", po::value(&scan_order)->default_value("contours-first"), "contours-first or hatches-first")(
-      "png-layers", po::value(&png_dir_shared), "write one 8-bit PNG per layer into this folder (resin/DLP)")(
+      "png-layers", po::value(&png_dir_shared), "write one 8-bit PNG per layer and a manifest into this folder, or into one zip if it ends in .zip (resin/DLP)")(
       "pixel-size", po::value(&pixel_size)->default_value(0.05), "mm per pixel of --png-layers");
   options.add(sls);
   po::positional_options_description positional;
@@ -297,10 +297,13 @@ int run_slice(const Args& args) {
                      unsigned threads, std::ostream& out, std::ostream& err) -> int {
     FdmOptions fdm = fdm_shared;  // each job its own copy (threads)
     fdm.toolpath.threads = threads;
-    const std::string png_dir =
-        batch && !png_dir_shared.empty()
-            ? (std::filesystem::path(png_dir_shared) / std::filesystem::path(file).stem()).string()
-            : png_dir_shared;
+    // Batch: P/<stem>/ per input, or P/<stem>.zip for a P ending in .zip.
+    std::string png_dir = png_dir_shared;
+    if (batch && !png_dir_shared.empty()) {
+      const std::filesystem::path shared(png_dir_shared), stem = std::filesystem::path(file).stem();
+      png_dir = shared.extension() == ".zip" ? (shared.parent_path() / shared.stem() / stem).string() + ".zip"
+                                             : (shared / stem).string();
+    }
     std::vector<std::string> warnings_seen;  // also in the report
     auto warn = [&](const std::string& w) {
       err << "warning: " << w << "\n";

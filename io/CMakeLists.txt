@@ -23,8 +23,13 @@ add_library(mlslice_io
   write_png_layers.cpp
   write_point_cloud.cpp
   write_stl.cpp
+  write_zip.cpp
 )
 target_include_directories(mlslice_io PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(PNG REQUIRED)
-target_link_libraries(mlslice_io PUBLIC mlslice_core PRIVATE CGAL::CGAL TBB::tbb PNG::PNG)
+# Debian's libzip CMake package names tools (zipcmp ...) that live in another package;
+# pkg-config finds the library alone.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+target_link_libraries(mlslice_io PUBLIC mlslice_core PRIVATE CGAL::CGAL TBB::tbb PNG::PNG PkgConfig::LIBZIP)
 target_compile_definitions(mlslice_io PRIVATE CGAL_LINKED_WITH_TBB)

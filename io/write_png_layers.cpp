@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include "core/input_error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
+#include "io/write_zip.hpp"
 
 namespace mlslice {
 
@@ -24,19 +26,19 @@ void flush_stream(png_structp png) { static_cast<std::ostream*>(png_get_io_ptr(p
 
 }  // namespace
 
-void write_png(const std::string& path, const std::vector<std::uint8_t>& pixels, int width, int height) {
-  AtomicFile file(path);
+void encode_png(std::ostream& out, const std::vector<std::uint8_t>& pixels, int width, int height,
+                const std::string& what) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_write_struct(&png, nullptr);
-    throw InputError(path + ": cannot start the PNG encoder");
+    throw InputError(what + ": cannot start the PNG encoder");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw InputError(path + ": the PNG encoder failed");
+    throw InputError(what + ": the PNG encoder failed");
   }
-  png_set_write_fn(png, &file.stream(), write_to_stream, flush_stream);
+  png_set_write_fn(png, &out, write_to_stream, flush_stream);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_GRAY,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -44,14 +46,21 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& pixels,
     png_write_row(png, const_cast<png_bytep>(pixels.data() + static_cast<std::size_t>(row) * width));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+}
+
+void write_png(const std::string& path, const std::vector<std::uint8_t>& pixels, int width, int height) {
+  AtomicFile file(path);
+  encode_png(file.stream(), pixels, width, height, path);
   file.commit();
 }
 
-PixelGrid write_png_layers(const std::string& dir, const std::vector<Layer>& layers, double pixel) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(dir + ": cannot create the --png-layers folder (" + ec.message() + ")");
+namespace {
+
+bool is_zip(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".zip") == 0;
+}
+
+PixelGrid layer_grid(const std::string& where, const std::vector<Layer>& layers, double pixel) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const Layer& l : layers)
     for (const SliceContour& c : l.contours)
@@ -67,21 +76,16 @@ PixelGrid write_png_layers(const std::string& dir, const std::vector<Layer>& lay
   g.width = static_cast<int>(std::ceil((x1 - g.x0) / pixel)) + 1;
   g.height = static_cast<int>(std::ceil((y1 - g.y0) / pixel)) + 1;
   if (static_cast<double>(g.width) * g.height > 4e8)
-    throw InputError(dir + ": " + std::to_string(g.width) + " x " + std::to_string(g.height) +
+    throw InputError(where + ": " + std::to_string(g.width) + " x " + std::to_string(g.height) +
                      " pixels a layer is too many; choose a larger --pixel-size");
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < layers.size(); ++k) {
-    std::vector<std::vector<Eigen::Vector2d>> polys;
-    for (const SliceContour& c : layers[k].contours) polys.push_back(c.points);
-    char name[32];
-    std::snprintf(name, sizeof name, "layer_%05zu.png", k + 1);
-    names.emplace_back(name);
-    write_png((std::filesystem::path(dir) / name).string(), rasterize_even_odd(polys, g), g.width, g.height);
-  }
-  AtomicFile manifest((std::filesystem::path(dir) / "manifest.json").string());
-  JsonWriter j(manifest.stream());
+  return g;
+}
+
+void write_manifest(std::ostream& out, const PixelGrid& g, const std::vector<Layer>& layers,
+                    const std::vector<std::string>& names) {
+  JsonWriter j(out);
   j.begin_object();
-  j.field("pixel_size_mm", pixel).field("width", g.width).field("height", g.height);
+  j.field("pixel_size_mm", g.pixel).field("width", g.width).field("height", g.height);
   j.key("origin_mm").begin_array().value(g.x0).value(g.y0).end_array();
   j.field("fill", "even-odd, 255 solid");
   j.key("layers").begin_array();
@@ -92,7 +96,46 @@ PixelGrid write_png_layers(const std::string& dir, const std::vector<Layer>& lay
   }
   j.end_array();
   j.end_object();
-  manifest.commit();
+}
+
+}  // namespace
+
+PixelGrid write_png_layers(const std::string& target, const std::vector<Layer>& layers, double pixel) {
+  const bool zip = is_zip(target);
+  if (!zip) {
+    std::error_code ec;
+    std::filesystem::create_directories(target, ec);
+    if (ec || !std::filesystem::is_directory(target))
+      throw InputError(target + ": cannot create the --png-layers folder (" + ec.message() + ")");
+  }
+  const PixelGrid g = layer_grid(target, layers, pixel);
+  std::vector<std::string> names;
+  std::vector<ZipEntry> entries;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    std::vector<std::vector<Eigen::Vector2d>> polys;
+    for (const SliceContour& c : layers[k].contours) polys.push_back(c.points);
+    char name[32];
+    std::snprintf(name, sizeof name, "layer_%05zu.png", k + 1);
+    names.emplace_back(name);
+    const std::vector<std::uint8_t> pixels = rasterize_even_odd(polys, g);
+    if (zip) {
+      std::ostringstream png;
+      encode_png(png, pixels, g.width, g.height, target + ":" + name);
+      entries.push_back({name, png.str(), false});  // PNG data is deflated already
+    } else {
+      write_png((std::filesystem::path(target) / name).string(), pixels, g.width, g.height);
+    }
+  }
+  if (zip) {
+    std::ostringstream manifest;
+    write_manifest(manifest, g, layers, names);
+    entries.push_back({"manifest.json", manifest.str(), true});
+    write_zip(target, entries);
+  } else {
+    AtomicFile manifest((std::filesystem::path(target) / "manifest.json").string());
+    write_manifest(manifest.stream(), g, layers, names);
+    manifest.commit();
+  }
   return g;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // One 8-bit greyscale PNG per layer (solid white, even-odd fill) for resin/DLP printers,
-// encoded with libpng, and a manifest.json beside them.
+// encoded with libpng, and a manifest.json beside them: in a folder, or in one zip.
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -9,12 +10,18 @@
 
 namespace mlslice {
 
-// Writes one image (row-major, top row first) as an 8-bit greyscale PNG, atomically.
+// Encodes one image (row-major, top row first) as an 8-bit greyscale PNG; `what` names it in
+// errors.
+void encode_png(std::ostream& out, const std::vector<std::uint8_t>& pixels, int width, int height,
+                const std::string& what);
+
+// Writes one image as an 8-bit greyscale PNG, atomically.
 void write_png(const std::string& path, const std::vector<std::uint8_t>& pixels, int width, int height);
 
-// DIR/layer_00001.png ... (one per layer, the same grid for all) and DIR/manifest.json
-// (pixel size, grid, and each layer's z and file). The grid covers every layer's contours
-// plus one pixel. Returns the grid used.
-PixelGrid write_png_layers(const std::string& dir, const std::vector<Layer>& layers, double pixel_size);
+// TARGET/layer_00001.png ... (one per layer, the same grid for all) and
+// TARGET/manifest.json (pixel size, grid, and each layer's z and file); a TARGET ending in
+// .zip is one zip archive holding the same files instead (io/write_zip.hpp). The grid
+// covers every layer's contours plus one pixel. Returns the grid used.
+PixelGrid write_png_layers(const std::string& target, const std::vector<Layer>& layers, double pixel_size);
 
 }  // namespace mlslice

@@ -5,7 +5,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev
           libboost-program-options-dev libtbb-dev catch2 libpolyclipping-dev pkg-config
-          printrun-common libpng-dev clang libclang-rt-14-dev)
+          printrun-common libpng-dev libzip-dev clang libclang-rt-14-dev)
 
 install_packages() {
   local missing=()

@@ -43,6 +43,46 @@ TEST_CASE("hatched CLI (ASCII and binary) and PNG layers of a sampled box with a
   CHECK(std::filesystem::exists(d.file("png") + "/manifest.json"));
 }
 
+TEST_CASE("PNG layers in one zip: the folder's images byte for byte, a manifest, the same bytes every run",
+          "[cli][sls]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  const std::vector<std::string> common = {"slice", d.file("b.ply"), "--layer-height", "1", "--pixel-size", "0.1"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_mlslice(args);
+  };
+  REQUIRE(with({"-o", d.file("a.cli"), "--png-layers", d.file("png")}).status == 0);
+  const auto r = with({"-o", d.file("b.cli"), "--png-layers", d.file("layers.zip"), "--threads", "1"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("PNG layers: 12 images") != std::string::npos);
+  REQUIRE(with({"-o", d.file("c.cli"), "--png-layers", d.file("again.zip"), "--threads", "2"}).status == 0);
+  CHECK(slurp(d.file("layers.zip")) == slurp(d.file("again.zip")));
+  // Read with Python's zipfile (an independent reader): its entries, their CRCs, dates
+  // and bytes against the folder's files.
+  const std::string check = R"(
+import sys, zipfile, os
+z = zipfile.ZipFile(sys.argv[1])
+assert z.testzip() is None
+names = [i.filename for i in z.infolist()]
+assert names == ['layer_%05d.png' % k for k in range(1, 13)] + ['manifest.json'], names
+for i in z.infolist():
+    assert i.date_time == (1980, 1, 1, 0, 0, 0), i.date_time
+    assert z.read(i) == open(os.path.join(sys.argv[2], i.filename), 'rb').read(), i.filename
+print('ok', len(names))
+)";
+  const auto py = run_program("/usr/bin/python3", {"-c", check, d.file("layers.zip"), d.file("png")});
+  CAPTURE(py.err);
+  CHECK(py.out == "ok 13\n");
+  // A zip in a missing folder: one error line, no output at all.
+  const auto bad = with({"-o", d.file("e.cli"), "--png-layers", d.file("nowhere/x.zip")});
+  CHECK(bad.status == 1);
+  CHECK(bad.err == "error: " + d.file("nowhere/x.zip") + ": folder '" + d.file("nowhere") + "' does not exist\n");
+  CHECK(!std::filesystem::exists(d.file("e.cli")));
+}
+
 TEST_CASE("bad hatching options are one-line errors and write nothing", "[cli][sls][bad]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "4000", "-o", d.file("b.ply")}).status == 0);
