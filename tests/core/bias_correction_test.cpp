@@ -41,6 +41,10 @@ namespace {
 
 struct Accuracy {
   double max = 0, mean = 0;
+  // Layers that took a degenerate entity's boundary as their contour (a plane inside the
+  // flat band of a noisy top, docs/slicing.md): their worst vertex, kept apart.
+  std::size_t region_layers = 0;
+  double region_max = 0;
   std::size_t mismatches = 0;     // layers whose count differs from ζ(z)
   std::size_t wrong_topology = 0;  // layers away from critical heights whose count differs from the exact slice
 };
@@ -62,11 +66,18 @@ Accuracy slice_accuracy(const test::SampledSurface& s, bool correct) {
     // move them by up to about h).
     bool near_critical = false;
     for (const CriticalPoint& e : a.entities.entities) near_critical |= std::abs(e.height - l.z) < s.h;
-    if (!near_critical && static_cast<int>(l.contours.size()) != test::exact_contours(s.shape->kind(), l.z))
-      ++acc.wrong_topology;
+    const int exact = test::exact_contours(s.shape->kind(), l.z);  // -1: none coded (tilted torus, monkey saddle)
+    if (!near_critical && exact >= 0 && static_cast<int>(l.contours.size()) != exact) ++acc.wrong_topology;
+    bool region = false;
+    for (const auto& w : l.warnings) region |= w.find("its boundary is used") != std::string::npos;
+    acc.region_layers += region;
     for (const SliceContour& c : l.contours)
       for (const auto& p : c.points) {
         const double d = s.shape->distance(Eigen::Vector3d(p.x(), p.y(), l.z_sliced));
+        if (region) {
+          acc.region_max = std::max(acc.region_max, d);
+          continue;
+        }
         acc.max = std::max(acc.max, d);
         acc.mean += d;
         ++n;
@@ -79,8 +90,9 @@ Accuracy slice_accuracy(const test::SampledSurface& s, bool correct) {
 }  // namespace
 
 TEST_CASE("slices with the bias correction lie within σ of the true surface", "[bias][accuracy]") {
-  const auto kind =
-      GENERATE(ShapeKind::Sphere, ShapeKind::TorusStanding, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube);
+  // Every smooth shape of the sampler; the sharp-edged boxes are the next test case.
+  const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusStanding, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube,
+                             ShapeKind::TorusFlat, ShapeKind::TorusTilted, ShapeKind::MonkeySaddle);
   const double noise_fraction = GENERATE(0.0, 0.005, 0.01);
   const auto shape = make_shape(kind);
   const BoundingBox b = shape->bounds();
@@ -98,12 +110,39 @@ TEST_CASE("slices with the bias correction lie within σ of the true surface", "
   const double diag = (b.max - b.min).norm();
   std::printf(
       "%-16s sigma %.3f h %.3f | zero set max %.4f mean %.4f | corrected max %.4f mean %.4f (%.3f sigma, %.3f %% "
-      "diag)\n",
+      "diag)",
       shape_name(kind).c_str(), sigma, s.h, raw.max, raw.mean, cor.max, cor.mean, sigma > 0 ? cor.max / sigma : 0.0,
       100.0 * cor.max / diag);
+  if (cor.region_layers > 0) std::printf(" | %zu region layer(s) max %.4f", cor.region_layers, cor.region_max);
+  std::printf("\n");
   CHECK(cor.mismatches == 0);
   CHECK(cor.wrong_topology == 0);
   CHECK(cor.mean < raw.mean);
   if (sigma > 0) CHECK(cor.max < sigma);         // the paper's figure for its knot
   if (sigma == 0) CHECK(cor.max < 1e-3 * diag);  // the project's figure for clean scans
+  // Loosened, with its reason: a plane inside the flat band of a noisy degenerate top (the
+  // flat torus 0.1 mm below its top circle) takes the region's boundary contour from up to
+  // 4 δ below (docs/slicing.md), where the slice is wider; measured 0.79 mm at σ 0.14
+  // (0.8 h), 0.92 mm at σ 0.28 (0.77 h).
+  CHECK(cor.region_max < s.h);
+}
+
+TEST_CASE("boxes: the sharp edges are rounded over about h, the mean stays below σ", "[bias][accuracy]") {
+  const auto kind = GENERATE(ShapeKind::Box, ShapeKind::BoxWithHole);
+  const double noise_fraction = GENERATE(0.0, 0.005, 0.01);
+  const auto shape = make_shape(kind);
+  const BoundingBox b = shape->bounds();
+  const double sigma = noise_fraction * (b.max - b.min).maxCoeff();
+  const double diag = (b.max - b.min).norm();
+  const auto s = sigma > 0 ? test::noisy_sampled_surface(kind, 20000, sigma) : test::sampled_surface(kind, 20000);
+  const Accuracy cor = slice_accuracy(s, true);
+  std::printf("%-16s sigma %.3f h %.3f | corrected max %.4f (%.2f h) mean %.4f (%.3f %% diag)\n",
+              shape_name(kind).c_str(), sigma, s.h, cor.max, cor.max / s.h, cor.mean, 100.0 * cor.mean / diag);
+  CHECK(cor.mismatches == 0);
+  CHECK(cor.wrong_topology == 0);
+  // The MLS surface rounds a sharp edge over about h and bulges at convex vertical corners
+  // (docs/slicing.md; the bias correction fades out there): the worst vertex is bounded by
+  // h, not by σ; measured 0.38-0.75 mm = 0.48-0.83 h.
+  CHECK(cor.max < s.h);
+  CHECK(cor.mean < std::max(sigma, 1e-3 * diag));
 }
