@@ -52,6 +52,13 @@ double distance_to_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
 
 }  // namespace
 
+double neck_limit(const SlicePlane& plane, const Eigen::Vector3d& x, double h, double otherwise) {
+  double limit = otherwise;
+  for (const SlicePlane::NearSaddle& n : plane.near_saddles)
+    if ((x - n.x).norm() < std::max(4.0 * n.gap, 0.5 * h)) limit = std::min(limit, 0.25 * n.gap);
+  return limit;
+}
+
 MarchResult march_one_way(const MlsSurface& surface, const SlicePlane& plane, const PlanePoint& start, double sign,
                           const MarchOptions& o, std::vector<Eigen::Vector3d>& out) {
   const double h = surface.h();
@@ -67,6 +74,7 @@ MarchResult march_one_way(const MlsSurface& surface, const SlicePlane& plane, co
   bool may_close = true;
   for (const Eigen::Vector3d& p : plane.saddles) may_close &= (p - start.x).norm() > 4.0 * plane.stop_radius;
   while (out.size() < o.max_points) {
+    s = std::max(std::min(s, neck_limit(plane, x, h, s_max)), std::min(s_min, s));
     // Predictor along the tangent, corrector back onto plane ∩ surface.
     PlanePoint next;
     Eigen::Vector3d t_next;
@@ -190,13 +198,13 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
   }
   for (const Eigen::Vector3d& seed : seeds) {
     if (marched_index) {
-      marched_index->radius_search(seed, 0.5 * h, hits);
+      marched_index->radius_search(seed, neck_limit(plane, seed, h, 0.5 * h), hits);
       if (!hits.empty()) continue;  // the raw seed already lies on a known contour
     }
     const PlanePoint start = refine_on_plane(surface, plane, seed);
     if (start.status != PlanePointStatus::Ok) continue;
     if (marched_index) {
-      marched_index->radius_search(start.x, 0.5 * h, hits);
+      marched_index->radius_search(start.x, neck_limit(plane, start.x, h, 0.5 * h), hits);
       if (!hits.empty()) continue;
     }
     Contour c = march_contour(surface, plane, start.x, march);

@@ -21,7 +21,19 @@ struct SlicePlane {
   // when it reaches sufficiently close to" one of them, here within `stop_radius` (mm).
   std::vector<Eigen::Vector3d> saddles;
   double stop_radius = 0.0;
+  // Non-degenerate saddles just off the plane: there plane ∩ surface has two branches only
+  // `gap` apart (a neck), and a step or a seed test longer than that could jump from one
+  // to the other. Near them (within max(4 gap, h/2)) steps are capped at gap/4 and seeds
+  // are taken as new unless within gap/4 of a marched contour.
+  struct NearSaddle {
+    Eigen::Vector3d x;
+    double gap;
+  };
+  std::vector<NearSaddle> near_saddles;
 };
+
+// The longest step and the seed-test radius allowed at x (see SlicePlane::near_saddles).
+double neck_limit(const SlicePlane& plane, const Eigen::Vector3d& x, double h, double otherwise);
 
 struct MarchOptions {
   double chord_tol = 0.005;      // mm: chord error bound, also the floor on vertex spacing

@@ -59,6 +59,17 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     if (on ? e.type == CriticalType::BottomSaddle : e.height < zs) layer.zeta += e.delta_contours;
   }
   SlicePlane plane{f, zs};
+  // Saddles just off the plane (within 0.1 h): the neck's width between the two branches,
+  // from the quadratic model of f on the surface, λ0 a² + λ1 b² = 2 (zs − height).
+  for (const CriticalPoint& e : ents) {
+    if (e.degenerate || (e.type != CriticalType::TopSaddle && e.type != CriticalType::BottomSaddle)) continue;
+    if (std::find(on_plane.begin(), on_plane.end(), &e) != on_plane.end()) continue;
+    const double delta = zs - e.height;
+    if (!(std::abs(delta) < 0.1 * h) || delta == 0.0) continue;
+    const double lambda = delta > 0 ? e.eigenvalues(1) : -e.eigenvalues(0);
+    if (!(lambda > 0)) continue;
+    plane.near_saddles.push_back({e.position + (zs - f(e.position)) * f.d, 2.0 * std::sqrt(2.0 * std::abs(delta) / lambda)});
+  }
   std::vector<Contour> through_saddles;
   std::vector<Eigen::Vector3d> pinch;
   if (!on_plane.empty()) {

@@ -118,3 +118,28 @@ TEST_CASE("march_through_saddles: the standing torus's hole top is one saddle, t
       march_through_saddles(*s.surface, plane, {{top->position, top->normal, false}}, MarchOptions{});
   CHECK((!wrong.ok || wrong.loops.size() == 1));
 }
+
+TEST_CASE("planes just off a saddle (2e-3 h to 0.05 h): ζ contours at once, none crossing another", "[slice][saddle]") {
+  const auto kind = GENERATE(ShapeKind::TorusStanding, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube);
+  CAPTURE(shape_name(kind));
+  const auto s = test::sampled_surface(kind, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  SliceOptions o;
+  o.march.chord_tol = 0.01;
+  for (const CriticalPoint& e : a.entities.entities) {
+    if (e.degenerate || (e.type != CriticalType::TopSaddle && e.type != CriticalType::BottomSaddle)) continue;
+    for (double off : {-0.05, -0.01, -0.002, 0.002, 0.01, 0.05}) {
+      const double z = e.height + off * s.h;
+      CAPTURE(to_string(e.type), e.height, off);
+      const Layer l = slice_layer(*s.surface, a, HeightFunction{}, z, o);
+      CAPTURE(l.warnings);
+      // Moved only onto another saddle within 1e-3 h (the trefoil's are 0.004-0.008 mm apart).
+      CHECK(std::abs(l.z_sliced - z) < 2e-3 * s.h);
+      CHECK(static_cast<int>(l.contours.size()) == l.zeta);
+      CHECK(l.status == LayerStatus::Ok);  // no recovery needed
+      CHECK(crossings(l) == 0);
+      for (const SliceContour& c : l.contours) CHECK(c.outer == (c.area > 0));
+    }
+  }
+}
