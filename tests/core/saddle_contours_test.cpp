@@ -143,3 +143,25 @@ TEST_CASE("planes just off a saddle (2e-3 h to 0.05 h): ζ contours at once, non
     }
   }
 }
+
+TEST_CASE("planes just inside an extremum (2e-3 h to 0.05 h): the small loop is found", "[slice][saddle]") {
+  const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusStanding, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube);
+  CAPTURE(shape_name(kind));
+  const auto s = test::sampled_surface(kind, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  SliceOptions o;
+  o.march.chord_tol = 0.01;
+  for (const CriticalPoint& e : a.entities.entities) {
+    if (e.degenerate || (e.type != CriticalType::Max && e.type != CriticalType::Min)) continue;
+    for (double off : {0.002, 0.01, 0.05}) {
+      const double z = e.height + (e.type == CriticalType::Max ? -off : off) * s.h;
+      CAPTURE(to_string(e.type), e.height, off);
+      const Layer l = slice_layer(*s.surface, a, HeightFunction{}, z, o);
+      CAPTURE(l.warnings);
+      CHECK(static_cast<int>(l.contours.size()) == l.zeta);
+      CHECK(l.status == LayerStatus::Ok);
+      CHECK(crossings(l) == 0);
+    }
+  }
+}
