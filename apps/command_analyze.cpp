@@ -164,6 +164,7 @@ int run_analyze(const Args& args) {
     throw InputError("--persistence: expected a positive height in mm");
   Timer total;
   PreparedInput in = prepare_input(file, input);
+  require_closed(in);
   MorseOptions mo;
   mo.f.d = parse_direction(direction);
   mo.entities.persistence = persistence;

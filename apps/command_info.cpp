@@ -91,6 +91,11 @@ void print_json(const PreparedInput& in, const ProbeReport& probe, double total)
   j.field("h_automatic", in.h_automatic);
   if (in.h_automatic) j.field("noise_sigma", in.noise_sigma);
   j.field("cutoff", in.surface->kernel().cutoff());
+  j.key("boundary").begin_object();
+  j.field("closed", !is_open(in)).field("open_boundary_samples", in.boundary.samples.size());
+  if (!in.boundary.samples.empty())
+    j.field("centre", in.boundary.centre).field("min", in.boundary.min).field("max", in.boundary.max);
+  j.end_object();
   j.key("projection").begin_object();
   j.field("samples", probe.samples);
   for (ProjectionStatus s : kStatuses) j.field(status_key(s), probe.by_status[static_cast<std::size_t>(s)]);
@@ -129,6 +134,13 @@ void print_text(const PreparedInput& in, const ProbeReport& probe, double total)
     << "), cutoff " << in.surface->kernel().cutoff() << " mm\n";
   if (in.h_automatic)
     o << "noise       " << in.noise_sigma << " mm estimated (spread of the samples about the surface at 2 x spacing)\n";
+  if (is_open(in))
+    o << "boundary    open: " << in.boundary.samples.size() << " samples on an open boundary around ["
+      << v3(in.boundary.centre) << "], box [" << v3(in.boundary.min) << "] .. [" << v3(in.boundary.max)
+      << "]; analyze and slice refuse it\n";
+  else
+    o << "boundary    closed (" << in.boundary.samples.size() << " samples on an open boundary, fewer than "
+      << kOpenBoundaryMinSamples << ")\n";
   o << "projection  " << probe.samples << " samples: " << probe.by_status[0] << " converged";
   for (std::size_t s = 1; s < probe.by_status.size(); ++s)
     if (probe.by_status[s] > 0) o << ", " << probe.by_status[s] << " " << to_string(kStatuses[s]);

@@ -313,6 +313,7 @@ int run_slice(const Args& args) {
     const std::string job = std::filesystem::path(file).filename().string();
     meter.update(job, "reading");
     PreparedInput in = prepare_input(file, input);
+    require_closed(in);
     meter.update(job, "analysis");
     StageTimes timing = in.timing;
     const MorseAnalysis a = analyse_morse(*in.surface, MorseOptions{});

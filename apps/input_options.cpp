@@ -1,6 +1,8 @@
 #include "apps/input_options.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
@@ -121,7 +123,21 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
     }
     in.timing.emplace_back("noise", timer.lap());
   }
+  in.boundary = find_open_boundary(in.cloud, *in.index, kBoundaryRadiusFactor * in.h);
+  in.timing.emplace_back("boundary", timer.lap());
   return in;
+}
+
+bool is_open(const PreparedInput& in) { return in.boundary.samples.size() >= kOpenBoundaryMinSamples; }
+
+void require_closed(const PreparedInput& in) {
+  if (!is_open(in)) return;
+  std::ostringstream m;
+  m << std::setprecision(4) << in.path << ": the scan is not closed: " << in.boundary.samples.size()
+    << " samples lie on an open boundary around (" << in.boundary.centre.x() << ", " << in.boundary.centre.y() << ", "
+    << in.boundary.centre.z() << ") mm, z " << in.boundary.min.z() << " to " << in.boundary.max.z()
+    << "; mlslice slices closed surfaces only: fill the hole or scan the missing side";
+  throw InputError(m.str());
 }
 
 }  // namespace mlslice

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/mls_surface.hpp"
+#include "core/open_boundary.hpp"
 #include "io/point_cloud_normals.hpp"
 #include "io/point_format.hpp"
 
@@ -23,6 +24,7 @@ namespace mlslice {
 constexpr double kAutoHFactor = 2.0;
 constexpr double kNoisyHFactor = 3.0;
 constexpr double kNoiseThreshold = 0.1;
+
 
 struct InputOptions {
   std::string format;  // empty: from the extension
@@ -54,10 +56,18 @@ struct PreparedInput {
   std::string index_kind = "grid";
   std::unique_ptr<SpatialIndex> index;
   std::unique_ptr<MlsSurface> surface;
+  OpenBoundary boundary;  // samples on an open boundary of the scan
   StageTimes timing;
 };
 
 // Throws InputError (bad file or option value) with a message naming the file.
 PreparedInput prepare_input(const std::string& path, const InputOptions& options);
+
+// Whether the scan has an open boundary (kOpenBoundaryMinSamples or more samples on it).
+bool is_open(const PreparedInput& in);
+
+// Throws InputError naming the file and where its open boundary lies if the scan is open:
+// the topology guarantee, and the slicing, need a closed surface.
+void require_closed(const PreparedInput& in);
 
 }  // namespace mlslice

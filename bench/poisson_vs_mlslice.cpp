@@ -13,6 +13,7 @@
 #include "core/spatial_sort.hpp"
 #include "core/uniform_grid_index.hpp"
 #include "core/noise_estimate.hpp"
+#include "core/open_boundary.hpp"
 #include "io/point_cloud_normals.hpp"
 #include "io/read_point_cloud.hpp"
 
@@ -84,6 +85,13 @@ int main(int argc, char** argv) {
     h = 3.0 * spacing;
     index = std::make_unique<mlslice::UniformGridIndex>(cloud.points, 3 * h);
     surface = std::make_unique<mlslice::MlsSurface>(cloud, *index, h);
+  }
+  // The command line refuses an open scan (apps/input_options.cpp): the same test here.
+  const mlslice::OpenBoundary open = mlslice::find_open_boundary(
+      cloud, *index, mlslice::kBoundaryRadiusFactor * h, mlslice::kBoundaryMaxGap, threads);
+  if (open.samples.size() >= mlslice::kOpenBoundaryMinSamples) {
+    std::fprintf(stderr, "%s: the scan is not closed (%zu open-boundary samples)\n", path.c_str(), open.samples.size());
+    return 1;
   }
   const double m1 = now();
   mlslice::MorseOptions mo;

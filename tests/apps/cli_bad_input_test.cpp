@@ -1,7 +1,9 @@
 // Every bad input of the foundation issue, through the command line: exit status 1, one
 // line "error: <file>: <what>" on stderr, nothing on stdout.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "core/analytic_shape.hpp"
@@ -139,4 +141,47 @@ TEST_CASE("bad option values name the option", "[cli][bad]") {
   expect_error({"bogus"},
                "unknown command 'bogus', expected info, analyze, slice, inspect, sample or bench (see mlslice --help)");
   expect_error({"info"}, "the option '--input' is required but missing");
+}
+
+TEST_CASE("an open scan (a sphere with its cap below z = -5 missing): analyze and slice refuse it", "[cli][bad]") {
+  test::TempDir d;
+  PointCloud open;
+  const PointCloud c = sphere(8000);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c.points[i].z() > -5.0) {
+      open.points.push_back(c.points[i]);
+      open.normals.push_back(c.normals[i]);
+    }
+  for (bool normals : {true, false}) {
+    CAPTURE(normals);
+    const auto f = d.write(normals ? "open.xyz" : "open-points.xyz", xyz_rows(open, normals));
+    const std::string head = "error: " + f + ": the scan is not closed: ";
+    const std::string tail = "; mlslice slices closed surfaces only: fill the hole or scan the missing side\n";
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"slice", f, "-o", d.file("open.cli")},
+          std::vector<std::string>{"analyze", f, "--json", d.file("open.json")}}) {
+      const auto r = run_mlslice(args);
+      CAPTURE(r.err);
+      CHECK(r.status == 1);
+      REQUIRE(r.err.size() > head.size() + tail.size());
+      CHECK(r.err.compare(0, head.size(), head) == 0);
+      CHECK(r.err.compare(r.err.size() - tail.size(), tail.size(), tail) == 0);
+      CHECK(r.err.find(" samples lie on an open boundary around (") != std::string::npos);
+      // The rim's height range starts at the cut.
+      const auto at = r.err.find(" mm, z ");
+      REQUIRE(at != std::string::npos);
+      const double z_low = std::stod(r.err.substr(at + 7));
+      CHECK(z_low > -5.0);
+      CHECK(z_low < -4.8);
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+    CHECK(!std::filesystem::exists(d.file("open.cli")));
+    CHECK(!std::filesystem::exists(d.file("open.json")));
+    // info reports it and succeeds.
+    const auto i = run_mlslice({"info", f});
+    CHECK(i.status == 0);
+    CHECK(i.out.find("boundary    open: ") != std::string::npos);
+  }
+  const auto closed = run_mlslice({"info", d.write("closed.xyz", xyz_rows(c, true))});
+  CHECK(closed.out.find("boundary    closed (0 samples on an open boundary, fewer than 20)") != std::string::npos);
 }

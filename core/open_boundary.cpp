@@ -1,0 +1,64 @@
+#include "core/open_boundary.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel_for.hpp"
+
+namespace mlslice {
+
+OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& index, double radius, double max_gap,
+                                unsigned threads) {
+  const std::size_t n = cloud.size();
+  std::vector<char> flag(n, 0);
+  parallel_for(n, threads, [&](std::size_t i) {
+    thread_local std::vector<std::uint32_t> hits;
+    thread_local std::vector<double> angles;
+    const Eigen::Vector3d& p = cloud.points[i];
+    const Eigen::Vector3d& nrm = cloud.normals[i];
+    if (!(nrm.squaredNorm() > 0)) return;
+    // A frame of the tangent plane.
+    const Eigen::Vector3d u = nrm.unitOrthogonal();
+    const Eigen::Vector3d v = nrm.normalized().cross(u);
+    index.radius_search(p, radius, hits);
+    angles.clear();
+    const Eigen::Vector3d nu = nrm.normalized();
+    for (std::uint32_t j : hits) {
+      if (j == i) continue;
+      // The neighbour's direction in the tangent plane, unfolded across a sharp edge: its
+      // offset along the normal, q·n, is laid along minus its own normal's tangential part
+      // (a face folding away from the normal, at a convex edge, has q·n < 0 and its normal
+      // tilted beyond the edge; at a concave edge both signs turn), so that the samples of
+      // a face meeting this one at an edge fill the directions beyond the edge instead of
+      // collapsing onto the edge line. On a smooth surface the added term is of third
+      // order in the distance.
+      const Eigen::Vector3d q = cloud.points[j] - p;
+      const Eigen::Vector3d t = cloud.normals[j] - cloud.normals[j].dot(nu) * nu;
+      const Eigen::Vector3d d = q - q.dot(nu) * t;
+      const double x = d.dot(u), y = d.dot(v);
+      if (x * x + y * y < 1e-24) continue;  // a duplicate point says nothing
+      angles.push_back(std::atan2(y, x));
+    }
+    if (angles.size() < 5) return;
+    std::sort(angles.begin(), angles.end());
+    double gap = angles.front() + 2.0 * M_PI - angles.back();
+    for (std::size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+    flag[i] = gap > max_gap;
+  });
+  OpenBoundary out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (flag[i]) out.samples.push_back(static_cast<std::uint32_t>(i));
+  if (!out.samples.empty()) {
+    out.min = out.max = cloud.points[out.samples.front()];
+    for (std::uint32_t i : out.samples) {
+      out.centre += cloud.points[i];
+      out.min = out.min.cwiseMin(cloud.points[i]);
+      out.max = out.max.cwiseMax(cloud.points[i]);
+    }
+    out.centre /= static_cast<double>(out.samples.size());
+  }
+  return out;
+}
+
+}  // namespace mlslice
