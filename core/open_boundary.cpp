@@ -14,6 +14,7 @@ OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& ind
   std::vector<char> flag(n, 0);
   parallel_for(n, threads, [&](std::size_t i) {
     thread_local std::vector<std::uint32_t> hits;
+    thread_local std::vector<Eigen::Vector2d> dirs;
     thread_local std::vector<double> angles;
     const Eigen::Vector3d& p = cloud.points[i];
     const Eigen::Vector3d& nrm = cloud.normals[i];
@@ -22,8 +23,15 @@ OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& ind
     const Eigen::Vector3d u = nrm.unitOrthogonal();
     const Eigen::Vector3d v = nrm.normalized().cross(u);
     index.radius_search(p, radius, hits);
-    angles.clear();
     const Eigen::Vector3d nu = nrm.normalized();
+    // First a cheap pass: each neighbour's direction into one of 32 bins of the diamond
+    // pseudo-angle (monotone in the angle, no trigonometry). A bin spans at most 90°/8 x
+    // √2 ≈ 16° of angle, so a gap wider than max_gap leaves at least
+    // floor(max_gap / 16°) - 1 consecutive bins empty; a sample without such a run is not on
+    // the boundary. Only the few that have one get the exact test (sorted angles).
+    constexpr int kBins = 32;
+    bool occupied[kBins] = {};
+    dirs.clear();
     for (std::uint32_t j : hits) {
       if (j == i) continue;
       // The neighbour's direction in the tangent plane, unfolded across a sharp edge: its
@@ -37,10 +45,24 @@ OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& ind
       const Eigen::Vector3d t = cloud.normals[j] - cloud.normals[j].dot(nu) * nu;
       const Eigen::Vector3d d = q - q.dot(nu) * t;
       const double x = d.dot(u), y = d.dot(v);
-      if (x * x + y * y < 1e-24) continue;  // a duplicate point says nothing
-      angles.push_back(std::atan2(y, x));
+      const double l1 = std::abs(x) + std::abs(y);
+      if (l1 < 1e-12) continue;  // a duplicate point says nothing
+      // Diamond angle in [0, 4): 0 along +u, 1 along +v, 2 along -u, 3 along -v.
+      const double r = y / l1;
+      const double pa = x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r;
+      occupied[std::min(kBins - 1, static_cast<int>(pa * (kBins / 4.0)))] = true;
+      dirs.emplace_back(x, y);
     }
-    if (angles.size() < 5) return;
+    if (dirs.size() < 5) return;
+    const int need = std::max(1, static_cast<int>(max_gap / (std::sqrt(2.0) * M_PI / 16.0)) - 1);
+    int run = 0, longest = 0;
+    for (int k = 0; k < 2 * kBins; ++k) {  // twice round: runs that wrap
+      run = occupied[k % kBins] ? 0 : run + 1;
+      longest = std::max(longest, run);
+    }
+    if (longest < need) return;
+    angles.clear();
+    for (const Eigen::Vector2d& e : dirs) angles.push_back(std::atan2(e.y(), e.x()));
     std::sort(angles.begin(), angles.end());
     double gap = angles.front() + 2.0 * M_PI - angles.back();
     for (std::size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
