@@ -4,6 +4,7 @@
 #include "core/saddle_contours.hpp"
 
 #include <catch2/catch.hpp>
+#include <memory>
 
 #include "core/morse_analysis.hpp"
 #include "core/signed_area.hpp"
@@ -36,6 +37,24 @@ bool has_vertex(const SliceContour& c, const Eigen::Vector2d& p, double tol) {
   return false;
 }
 
+// A fixture sampled (20k points) and analysed, built in place: the surface refers to the
+// cloud, which must not move.
+struct Analysed {
+  explicit Analysed(ShapeKind kind) : s(test::sampled_surface(kind, 20000)) {
+    a = analyse_morse(*s.surface, MorseOptions{});
+    REQUIRE(a.failures.empty());
+    o.march.chord_tol = 0.01;
+  }
+  Layer slice(double z) const { return slice_layer(*s.surface, a, HeightFunction{}, z, o); }
+  test::SampledSurface s;
+  MorseAnalysis a;
+  SliceOptions o;
+};
+
+bool ordinary_saddle(const CriticalPoint& e) {
+  return !e.degenerate && (e.type == CriticalType::TopSaddle || e.type == CriticalType::BottomSaddle);
+}
+
 }  // namespace
 
 TEST_CASE("a plane through a saddle: loops merged at the saddle, as many as just below a top saddle or above a "
@@ -43,17 +62,15 @@ TEST_CASE("a plane through a saddle: loops merged at the saddle, as many as just
           "[slice][saddle]") {
   const auto kind = GENERATE(ShapeKind::TorusStanding, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube);
   CAPTURE(shape_name(kind));
-  const auto s = test::sampled_surface(kind, 20000);
-  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
-  REQUIRE(a.failures.empty());
-  SliceOptions o;
-  o.march.chord_tol = 0.01;
+  const auto fixture = std::make_unique<Analysed>(kind);
+  const test::SampledSurface& s = fixture->s;
+  const MorseAnalysis& a = fixture->a;
   int saddles = 0;
   for (const CriticalPoint& e : a.entities.entities) {
-    if (e.degenerate || (e.type != CriticalType::TopSaddle && e.type != CriticalType::BottomSaddle)) continue;
+    if (!ordinary_saddle(e)) continue;
     ++saddles;
     CAPTURE(to_string(e.type), e.height);
-    const Layer l = slice_layer(*s.surface, a, HeightFunction{}, e.height, o);
+    const Layer l = fixture->slice(e.height);
     CAPTURE(l.warnings);
     // Sliced through the saddle itself, not moved off it.
     CHECK(l.z_sliced == e.height);
@@ -122,17 +139,15 @@ TEST_CASE("march_through_saddles: the standing torus's hole top is one saddle, t
 TEST_CASE("planes just off a saddle (2e-3 h to 0.05 h): ζ contours at once, none crossing another", "[slice][saddle]") {
   const auto kind = GENERATE(ShapeKind::TorusStanding, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube);
   CAPTURE(shape_name(kind));
-  const auto s = test::sampled_surface(kind, 20000);
-  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
-  REQUIRE(a.failures.empty());
-  SliceOptions o;
-  o.march.chord_tol = 0.01;
+  const auto fixture = std::make_unique<Analysed>(kind);
+  const test::SampledSurface& s = fixture->s;
+  const MorseAnalysis& a = fixture->a;
   for (const CriticalPoint& e : a.entities.entities) {
-    if (e.degenerate || (e.type != CriticalType::TopSaddle && e.type != CriticalType::BottomSaddle)) continue;
+    if (!ordinary_saddle(e)) continue;
     for (double off : {-0.05, -0.01, -0.002, 0.002, 0.01, 0.05}) {
       const double z = e.height + off * s.h;
       CAPTURE(to_string(e.type), e.height, off);
-      const Layer l = slice_layer(*s.surface, a, HeightFunction{}, z, o);
+      const Layer l = fixture->slice(z);
       CAPTURE(l.warnings);
       // Moved only onto another saddle within 1e-3 h (the trefoil's are 0.004-0.008 mm apart).
       CHECK(std::abs(l.z_sliced - z) < 2e-3 * s.h);
@@ -147,17 +162,15 @@ TEST_CASE("planes just off a saddle (2e-3 h to 0.05 h): ζ contours at once, non
 TEST_CASE("planes just inside an extremum (2e-3 h to 0.05 h): the small loop is found", "[slice][saddle]") {
   const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusStanding, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube);
   CAPTURE(shape_name(kind));
-  const auto s = test::sampled_surface(kind, 20000);
-  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
-  REQUIRE(a.failures.empty());
-  SliceOptions o;
-  o.march.chord_tol = 0.01;
+  const auto fixture = std::make_unique<Analysed>(kind);
+  const test::SampledSurface& s = fixture->s;
+  const MorseAnalysis& a = fixture->a;
   for (const CriticalPoint& e : a.entities.entities) {
     if (e.degenerate || (e.type != CriticalType::Max && e.type != CriticalType::Min)) continue;
     for (double off : {0.002, 0.01, 0.05}) {
       const double z = e.height + (e.type == CriticalType::Max ? -off : off) * s.h;
       CAPTURE(to_string(e.type), e.height, off);
-      const Layer l = slice_layer(*s.surface, a, HeightFunction{}, z, o);
+      const Layer l = fixture->slice(z);
       CAPTURE(l.warnings);
       CHECK(static_cast<int>(l.contours.size()) == l.zeta);
       CHECK(l.status == LayerStatus::Ok);
