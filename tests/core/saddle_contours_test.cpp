@@ -178,3 +178,29 @@ TEST_CASE("planes just inside an extremum (2e-3 h to 0.05 h): the small loop is 
     }
   }
 }
+
+TEST_CASE("noisy scans (1 % of the size): planes through every saddle are sliced through it, status ok",
+          "[slice][saddle]") {
+  const auto kind = GENERATE(ShapeKind::TorusStanding, ShapeKind::TorusTilted, ShapeKind::DoubleTorus,
+                             ShapeKind::TrefoilTube);
+  CAPTURE(shape_name(kind));
+  const BoundingBox b = make_shape(kind)->bounds();
+  const auto s = test::noisy_sampled_surface(kind, 20000, 0.01 * (b.max - b.min).maxCoeff());
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  SliceOptions o;
+  o.march.chord_tol = 0.01;
+  int saddles = 0;
+  for (const CriticalPoint& e : a.entities.entities) {
+    if (!ordinary_saddle(e)) continue;
+    ++saddles;
+    CAPTURE(to_string(e.type), e.height);
+    const Layer l = slice_layer(*s.surface, a, HeightFunction{}, e.height, o);
+    CAPTURE(l.warnings);
+    CHECK(l.saddles >= 1);
+    CHECK(l.status == LayerStatus::Ok);
+    CHECK(static_cast<int>(l.contours.size()) == l.zeta);
+    CHECK(crossings(l) == 0);
+  }
+  CHECK(saddles >= 2);
+}
