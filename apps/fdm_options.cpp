@@ -25,6 +25,8 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "top-solid-layers", po::value(&t.top_solid_layers)->default_value(3), "solid layers under a top surface")(
       "bottom-solid-layers", po::value(&t.bottom_solid_layers)->default_value(3), "solid layers over a bottom")(
       "external-perimeters-first", po::bool_switch(&t.external_perimeters_first), "print the outer loop first")(
+      "seam-position", po::value(&o.seam_position)->default_value("aligned"),
+      "where loops start: aligned (concave corners, else the rear), nearest, rear or random")(
       "infill-overlap", po::value(&t.infill_overlap)->default_value(0.25), "of the width, into the perimeters")(
       "skirts", po::value(&t.skirts)->default_value(1), "skirt loops around the first layer")(
       "skirt-distance", po::value(&t.skirt_distance)->default_value(6.0), "mm from the part")(
@@ -92,6 +94,7 @@ void finish_fdm_options(FdmOptions& o, double layer_height) {
     throw InputError("--fill-density: expected 0-100% or 0-1, got '" + o.fill_density + "'");
   try {
     t.fill_pattern = parse_fill_pattern(o.fill_pattern);
+    t.seam_position = parse_seam_position(o.seam_position);
     g.flavor = parse_gcode_flavor(o.gcode_flavor);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string(e.what()));

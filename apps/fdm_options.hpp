@@ -15,6 +15,7 @@ struct FdmOptions {
   double first_layer_height = 0.2;
   std::string fill_density = "20%";
   std::string fill_pattern = "rectilinear";
+  std::string seam_position = "aligned";
   std::string gcode_flavor = "marlin";
   std::string start_gcode_file, end_gcode_file;
   std::string bed_shape = "0x0,200x0,200x200,0x200";

@@ -51,6 +51,7 @@ add_executable(mlslice_toolpath_tests
   toolpath/infill_test.cpp
   toolpath/perimeters_test.cpp
   toolpath/polygon_ops_test.cpp
+  toolpath/seam_test.cpp
   toolpath/solid_layers_test.cpp
 )
 target_link_libraries(mlslice_toolpath_tests PRIVATE mlslice_toolpath mlslice_test_main)

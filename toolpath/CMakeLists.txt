@@ -12,6 +12,7 @@ add_library(mlslice_toolpath
   perimeters.cpp
   polygon_ops.cpp
   polygon_set.cpp
+  seam.cpp
   solid_layers.cpp
 )
 target_link_libraries(mlslice_toolpath PUBLIC mlslice_core PRIVATE PkgConfig::POLYCLIPPING)

@@ -52,8 +52,8 @@ void add_fill(std::vector<ExtrusionPath>& out, const ExPolygons& area, PathRole 
 
 // The paths of one island (one outer boundary with its holes), in print order.
 std::vector<ExtrusionPath> island_paths(const ExPolygon& island, const SolidMask& mask, int layer,
-                                        const FdmToolpathSettings& s, Eigen::Vector2d& position, PrintLayer& out,
-                                        double& thin_area) {
+                                        const FdmToolpathSettings& s, const Eigen::Vector2d& rear,
+                                        Eigen::Vector2d& position, PrintLayer& out, double& thin_area) {
   const double w = s.extrusion_width, sp = bead_spacing(w, out.height);
   const ExPolygons region{island};
   const Perimeters per = make_perimeters(region, s.perimeters, w, sp);
@@ -82,7 +82,18 @@ std::vector<ExtrusionPath> island_paths(const ExPolygon& island, const SolidMask
       p.points = l.points;
       loops.push_back(std::move(p));
     }
-    order_nearest_next(loops, position);
+    if (s.seam_position == SeamPosition::Nearest) {
+      order_nearest_next(loops, position);
+    } else {
+      // The seam by the rule, then the loops in nearest-next order of their seams.
+      for (std::size_t i = 0; i < loops.size(); ++i) {
+        auto& pts = loops[i].points;
+        const std::uint64_t salt = (static_cast<std::uint64_t>(layer) << 20) ^ (static_cast<std::uint64_t>(idx) << 8) ^ i;
+        const std::size_t v = seam_vertex(pts, s.seam_position, position, rear, salt, 2.0 * w);
+        std::rotate(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(v), pts.end());
+      }
+      order_nearest_next(loops, position, false);
+    }
     result.insert(result.end(), loops.begin(), loops.end());
   }
   // Infill: the inner area (grown by the overlap) split into solid, top solid and sparse.
@@ -118,6 +129,12 @@ std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& lay
   const std::vector<SolidMask> masks = solid_masks(regions, s.top_solid_layers, s.bottom_solid_layers);
   std::vector<PrintLayer> out(layers.size());
   std::vector<double> thin(layers.size(), 0.0);
+  // One point behind the whole part for rear (and aligned) seams.
+  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const FdmLayerInput& l : layers)
+    for (const ExPolygon& e : l.region)
+      for (const auto& p : e.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Eigen::Vector2d rear = hi.x() >= lo.x() ? rear_reference(lo, hi) : Eigen::Vector2d::Zero();
   parallel_for(layers.size(), s.threads, [&](std::size_t k) {
     PrintLayer& pl = out[k];
     pl.z = layers[k].z;
@@ -161,7 +178,7 @@ std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& lay
       }
       done[best] = true;
       std::vector<ExtrusionPath> paths =
-          island_paths(region[best], masks[k], static_cast<int>(k), s, position, pl, thin[k]);
+          island_paths(region[best], masks[k], static_cast<int>(k), s, rear, position, pl, thin[k]);
       // Travels inside the island need no retraction; the first one arrives from outside.
       const ExPolygons island{region[best]};
       for (std::size_t i = 0; i < paths.size(); ++i) {

@@ -4,6 +4,7 @@
 #include "core/print_path.hpp"
 #include "toolpath/infill.hpp"
 #include "toolpath/polygon_set.hpp"
+#include "toolpath/seam.hpp"
 
 namespace mlslice {
 
@@ -11,6 +12,7 @@ struct FdmToolpathSettings {
   int perimeters = 2;
   double extrusion_width = 0.45;  // mm
   bool external_perimeters_first = false;
+  SeamPosition seam_position = SeamPosition::Aligned;  // PrusaSlicer's default
   FillPattern fill_pattern = FillPattern::Rectilinear;
   double fill_density = 0.2;  // 0..1
   double fill_angle = 45.0;   // degrees

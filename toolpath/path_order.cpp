@@ -7,7 +7,7 @@ namespace mlslice {
 
 Eigen::Vector2d path_end(const ExtrusionPath& p) { return p.closed ? p.points.front() : p.points.back(); }
 
-void order_nearest_next(std::vector<ExtrusionPath>& paths, Eigen::Vector2d& position) {
+void order_nearest_next(std::vector<ExtrusionPath>& paths, Eigen::Vector2d& position, bool rotate_loops) {
   std::vector<ExtrusionPath> out;
   out.reserve(paths.size());
   std::vector<bool> used(paths.size(), false);
@@ -19,7 +19,7 @@ void order_nearest_next(std::vector<ExtrusionPath>& paths, Eigen::Vector2d& posi
       if (used[i] || paths[i].points.empty()) continue;
       const auto& pts = paths[i].points;
       if (paths[i].closed) {
-        for (std::size_t v = 0; v < pts.size(); ++v) {
+        for (std::size_t v = 0; v < (rotate_loops ? pts.size() : 1); ++v) {
           const double d = (pts[v] - position).squaredNorm();
           if (d < best_d) best_d = d, best = i, best_vertex = v, reverse = false;
         }

@@ -135,6 +135,8 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
       {{"--fill-pattern", "gyroid"},
        "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric\n"},
       {{"--gcode-flavor", "sailfish"}, "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper\n"},
+      {{"--seam-position", "spiral"},
+       "error: unknown seam position 'spiral', expected aligned, nearest, rear or random\n"},
       {{"--start-gcode", d.file("missing.gcode")},
        "error: " + d.file("missing.gcode") + ": cannot open the --start-gcode file\n"},
       {{"--layer-height", "0.5"},
