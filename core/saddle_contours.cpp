@@ -1,8 +1,9 @@
 #include "core/saddle_contours.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <string>
 
 namespace mlslice {
 
