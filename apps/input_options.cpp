@@ -128,7 +128,7 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
   return in;
 }
 
-bool is_open(const PreparedInput& in) { return in.boundary.samples.size() >= kOpenBoundaryMinSamples; }
+bool is_open(const PreparedInput& in) { return is_open(in.boundary); }
 
 void require_closed(const PreparedInput& in) {
   if (!is_open(in)) return;

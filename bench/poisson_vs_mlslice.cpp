@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   // The command line refuses an open scan (apps/input_options.cpp): the same test here.
   const mlslice::OpenBoundary open = mlslice::find_open_boundary(
       cloud, *index, mlslice::kBoundaryRadiusFactor * h, mlslice::kBoundaryMaxGap, threads);
-  if (open.samples.size() >= mlslice::kOpenBoundaryMinSamples) {
+  if (mlslice::is_open(open)) {
     std::fprintf(stderr, "%s: the scan is not closed (%zu open-boundary samples)\n", path.c_str(), open.samples.size());
     return 1;
   }

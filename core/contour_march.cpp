@@ -13,7 +13,7 @@ PlanePoint refine_on_plane(const MlsSurface& surface, const SlicePlane& plane, c
   PlanePoint out;
   const Eigen::Vector3d& d = plane.f.d;
   const double h = surface.h();
-  Eigen::Vector3d x = start - (d.dot(start) - plane.height) * d;
+  Eigen::Vector3d x = plane.f.onto(start, plane.height);
   for (int it = 0; it < 40; ++it) {
     const MlsSample e = surface.evaluate(x, MlsOrder::Gradient);
     if (e.status != MlsStatus::Ok) return out;
@@ -190,12 +190,13 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
       const int pieces = 1 + static_cast<int>((b - a).norm() / (0.25 * h));
       for (int k = 0; k < pieces; ++k) marched.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
     }
-    marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h);
   };
+  auto reindex = [&] { marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h); };
   for (const Contour& c : known) {
     found.push_back(c);
     remember(c);
   }
+  if (!known.empty()) reindex();  // once for all of them
   for (const Eigen::Vector3d& seed : seeds) {
     if (marched_index) {
       marched_index->radius_search(seed, neck_limit(plane, seed, h, 0.5 * h), hits);
@@ -214,6 +215,7 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
     // boundary of the entity (but remembered, so that its seeds are not tried again).
     if (c.status == ContourStatus::Open) ++open;
     remember(c);
+    reindex();
     found.push_back(std::move(c));
   }
   found.erase(

@@ -16,6 +16,7 @@ std::string to_string(CriticalType type);
 // Contour change and Euler contribution of an ordinary (non-degenerate) critical point.
 int delta_contours(CriticalType type);  // Table 2: -1, -1, +1, +1
 int euler_index(CriticalType type);     // +1 extrema, -1 saddles
+inline bool is_saddle(CriticalType type) { return type == CriticalType::TopSaddle || type == CriticalType::BottomSaddle; }
 
 struct CriticalPoint {
   int id = -1;
@@ -42,5 +43,8 @@ struct CriticalPoint {
   int delta_contours = 0;  // contours_above - contours_below
   int euler = 0;           // contribution to χ
 };
+
+// A non-degenerate saddle: the paper's Figure 5 case.
+inline bool is_ordinary_saddle(const CriticalPoint& e) { return !e.degenerate && is_saddle(e.type); }
 
 }  // namespace mlslice

@@ -9,6 +9,8 @@ namespace mlslice {
 struct HeightFunction {
   Eigen::Vector3d d{0, 0, 1};  // unit
   double operator()(const Eigen::Vector3d& x) const { return d.dot(x); }
+  // x moved along d onto the level f = height.
+  Eigen::Vector3d onto(const Eigen::Vector3d& x, double height) const { return x + (height - d.dot(x)) * d; }
   // Two unit vectors completing d to a right-handed frame (u, v, d).
   void frame(Eigen::Vector3d& u, Eigen::Vector3d& v) const;
 };

@@ -20,10 +20,10 @@ OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& ind
     const Eigen::Vector3d& nrm = cloud.normals[i];
     if (!(nrm.squaredNorm() > 0)) return;
     // A frame of the tangent plane.
-    const Eigen::Vector3d u = nrm.unitOrthogonal();
-    const Eigen::Vector3d v = nrm.normalized().cross(u);
-    index.radius_search(p, radius, hits);
     const Eigen::Vector3d nu = nrm.normalized();
+    const Eigen::Vector3d u = nu.unitOrthogonal();
+    const Eigen::Vector3d v = nu.cross(u);
+    index.radius_search(p, radius, hits);
     // First a cheap pass: each neighbour's direction into one of 32 bins of the diamond
     // pseudo-angle (monotone in the angle, no trigonometry). A bin spans at most 90°/8 x
     // √2 ≈ 16° of angle, so a gap wider than max_gap leaves at least

@@ -36,4 +36,7 @@ constexpr double kBoundaryMaxGap = 2.356194490192345;  // 135°: wider gaps mark
 OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& index, double radius,
                                 double max_gap = kBoundaryMaxGap, unsigned threads = 0);
 
+// The verdict: kOpenBoundaryMinSamples boundary samples or more.
+inline bool is_open(const OpenBoundary& b) { return b.samples.size() >= kOpenBoundaryMinSamples; }
+
 }  // namespace mlslice

@@ -77,7 +77,7 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
   const double h = surface.h();
   std::vector<LineStart> starts;
   for (const CriticalPoint& e : entities) {
-    const bool saddle = e.type == CriticalType::TopSaddle || e.type == CriticalType::BottomSaddle;
+    const bool saddle = is_saddle(e.type);
     if (e.degenerate) {
       // A degenerate entity: one line from each contour next to it, at its point nearest
       // the region (the paper's wedge nodes), up from the contours above, down from those

@@ -31,8 +31,7 @@ std::vector<Branch> find_branches(const MlsSurface& surface, const SlicePlane& p
   std::vector<Eigen::Vector3d> q(kCircleSamples);
   for (int j = 0; j < kCircleSamples; ++j) {
     const double a = 2.0 * M_PI * j / kCircleSamples;
-    q[j] = s.x + r * (std::cos(a) * u + std::sin(a) * v);
-    q[j] -= (d.dot(q[j]) - plane.height) * d;
+    q[j] = plane.f.onto(s.x + r * (std::cos(a) * u + std::sin(a) * v), plane.height);
     const MlsSample e = surface.evaluate(q[j], MlsOrder::Value);
     if (e.status != MlsStatus::Ok) {
       why = "no MLS surface on the circle around the saddle";
@@ -126,7 +125,8 @@ SaddleContours march_through_saddles(const MlsSurface& surface, SlicePlane plane
   out.failure.clear();
   plane.saddles.clear();
   for (const PlaneSaddle& s : saddles) plane.saddles.push_back(s.x);
-  plane.stop_radius = 0.75 * out.radius;
+  out.stop_radius = 0.75 * out.radius;
+  plane.stop_radius = out.stop_radius;
   out.pinch = plane.saddles;
 
   // Each loop starts on a leaving branch not yet used, marches (t_p, sign +1: outer

@@ -35,6 +35,7 @@ struct SaddleContours {
   std::vector<Contour> loops;          // closed, each running once through one saddle or more
   std::vector<Eigen::Vector3d> pinch;  // the saddle points the loops share (vertices of them)
   double radius = 0.0;                 // of the circle where the branches were found (mm)
+  double stop_radius = 0.0;            // marching stops this close to a saddle (0.75 radius)
 };
 
 // `plane.saddles` and `plane.stop_radius` are set by this function from `saddles`.

@@ -53,29 +53,29 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   layer.saddles = static_cast<int>(on_plane.size());
   // ζ on a plane through saddles counts the loops pinched at them: those just below a top
   // saddle and just above a bottom one (core/saddle_contours.hpp).
+  std::vector<char> on(ents.size(), 0);
+  for (const CriticalPoint* e : on_plane) on[static_cast<std::size_t>(e - ents.data())] = 1;
   layer.zeta = 0;
-  for (const CriticalPoint& e : ents) {
-    const bool on = std::find(on_plane.begin(), on_plane.end(), &e) != on_plane.end();
-    if (on ? e.type == CriticalType::BottomSaddle : e.height < zs) layer.zeta += e.delta_contours;
-  }
+  for (std::size_t i = 0; i < ents.size(); ++i)
+    if (on[i] ? ents[i].type == CriticalType::BottomSaddle : ents[i].height < zs) layer.zeta += ents[i].delta_contours;
   SlicePlane plane{f, zs};
   // Saddles just off the plane (within 0.1 h): the neck's width between the two branches,
   // from the quadratic model of f on the surface, λ0 a² + λ1 b² = 2 (zs − height).
-  for (const CriticalPoint& e : ents) {
-    if (e.degenerate || (e.type != CriticalType::TopSaddle && e.type != CriticalType::BottomSaddle)) continue;
-    if (std::find(on_plane.begin(), on_plane.end(), &e) != on_plane.end()) continue;
+  for (std::size_t i = 0; i < ents.size(); ++i) {
+    const CriticalPoint& e = ents[i];
+    if (!is_ordinary_saddle(e) || on[i]) continue;
     const double delta = zs - e.height;
     if (!(std::abs(delta) < 0.1 * h) || delta == 0.0) continue;
     const double lambda = delta > 0 ? e.eigenvalues(1) : -e.eigenvalues(0);
     if (!(lambda > 0)) continue;
-    plane.near_saddles.push_back({e.position + (zs - f(e.position)) * f.d, 2.0 * std::sqrt(2.0 * std::abs(delta) / lambda)});
+    plane.near_saddles.push_back({f.onto(e.position, zs), 2.0 * std::sqrt(2.0 * std::abs(delta) / lambda)});
   }
   std::vector<Contour> through_saddles;
   std::vector<Eigen::Vector3d> pinch;
   if (!on_plane.empty()) {
     std::vector<PlaneSaddle> saddles;
     for (const CriticalPoint* e : on_plane)
-      saddles.push_back({e->position + (zs - f(e->position)) * f.d, e->normal, e->type == CriticalType::TopSaddle});
+      saddles.push_back({f.onto(e->position, zs), e->normal, e->type == CriticalType::TopSaddle});
     SaddleContours sc = march_through_saddles(surface, plane, saddles, march);
     if (!sc.ok) {
       layer.status = LayerStatus::Mismatch;
@@ -86,7 +86,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     through_saddles = std::move(sc.loops);
     pinch = std::move(sc.pinch);
     plane.saddles = pinch;
-    plane.stop_radius = 0.75 * sc.radius;
+    plane.stop_radius = sc.stop_radius;
   }
   // Seeds: where each Reeb arc crosses the plane (its polyline runs downward).
   std::vector<Eigen::Vector3d> seeds;
@@ -94,12 +94,9 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     const double top = ents[static_cast<std::size_t>(arc.upper)].height;
     const double bottom = ents[static_cast<std::size_t>(arc.lower)].height;
     if (!(bottom < zs && zs < top)) continue;
-    bool at_saddle = false;  // its crossing is the saddle itself, already marched through
-    for (const CriticalPoint* e : on_plane) {
-      const auto index = static_cast<int>(e - ents.data());
-      at_saddle |= index == arc.upper || index == arc.lower;
-    }
-    if (at_saddle) continue;
+    // An arc ending at a saddle on the plane crosses it at the saddle itself, already
+    // marched through.
+    if (on[static_cast<std::size_t>(arc.upper)] || on[static_cast<std::size_t>(arc.lower)]) continue;
     const auto& p = arc.polyline;
     for (std::size_t i = 1; i < p.size(); ++i) {
       const double a = f(p[i - 1]), b = f(p[i]);
@@ -137,7 +134,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       for (std::size_t b = from; b < to && b < e.boundary.size(); ++b) {
         Contour c;
         c.status = ContourStatus::Closed;
-        for (const Eigen::Vector3d& p : e.boundary[b]) c.points.push_back(p + (zs - f(p)) * f.d);
+        for (const Eigen::Vector3d& p : e.boundary[b]) c.points.push_back(f.onto(p, zs));
         cs.push_back(std::move(c));
       }
       notes.push_back("z = " + std::to_string(z) + ": next to the degenerate " + to_string(e.type) +
@@ -301,7 +298,7 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   double sum = 0.0;
   for (const CriticalPoint& e : ents) {
     if (std::abs(e.height - z) >= 1e-3 * h) continue;
-    if (!e.degenerate && (e.type == CriticalType::TopSaddle || e.type == CriticalType::BottomSaddle)) {
+    if (is_ordinary_saddle(e)) {
       on_plane.push_back(&e);
       sum += e.height;
     } else {

@@ -32,27 +32,25 @@ void write_zip(const std::string& path, const std::vector<ZipEntry>& entries) {
     zip_source_free(memory);
     fail(path, "open", &error);
   }
+  // Gives the archive and the buffer up and throws with libzip's reason.
+  auto abandon = [&](const std::string& what) {
+    const std::string why = zip_error_strerror(zip_get_error(archive));
+    zip_discard(archive);
+    zip_source_free(memory);
+    throw InputError(path + ": cannot build the zip archive (" + (what.empty() ? why : what + ": " + why) + ")");
+  };
   for (const ZipEntry& e : entries) {
     zip_source_t* source = zip_source_buffer(archive, e.bytes.data(), e.bytes.size(), 0);
     const zip_int64_t index = source ? zip_file_add(archive, e.name.c_str(), source, ZIP_FL_ENC_UTF_8) : -1;
     if (index < 0) {
       if (source) zip_source_free(source);
-      zip_error_t* ze = zip_get_error(archive);
-      const std::string why = zip_error_strerror(ze);
-      zip_discard(archive);
-      zip_source_free(memory);
-      throw InputError(path + ": cannot build the zip archive (" + e.name + ": " + why + ")");
+      abandon(e.name);
     }
     const auto i = static_cast<zip_uint64_t>(index);
     zip_set_file_compression(archive, i, e.deflate ? ZIP_CM_DEFLATE : ZIP_CM_STORE, 9);
     zip_file_set_dostime(archive, i, kDosTime, kDosDate, 0);
   }
-  if (zip_close(archive) != 0) {
-    const std::string why = zip_error_strerror(zip_get_error(archive));
-    zip_discard(archive);
-    zip_source_free(memory);
-    throw InputError(path + ": cannot build the zip archive (" + why + ")");
-  }
+  if (zip_close(archive) != 0) abandon("");
   std::string bytes;
   if (zip_source_open(memory) == 0) {
     char buf[65536];

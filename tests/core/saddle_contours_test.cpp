@@ -51,10 +51,6 @@ struct Analysed {
   SliceOptions o;
 };
 
-bool ordinary_saddle(const CriticalPoint& e) {
-  return !e.degenerate && (e.type == CriticalType::TopSaddle || e.type == CriticalType::BottomSaddle);
-}
-
 }  // namespace
 
 TEST_CASE("a plane through a saddle: loops merged at the saddle, as many as just below a top saddle or above a "
@@ -67,7 +63,7 @@ TEST_CASE("a plane through a saddle: loops merged at the saddle, as many as just
   const MorseAnalysis& a = fixture->a;
   int saddles = 0;
   for (const CriticalPoint& e : a.entities.entities) {
-    if (!ordinary_saddle(e)) continue;
+    if (!is_ordinary_saddle(e)) continue;
     ++saddles;
     CAPTURE(to_string(e.type), e.height);
     const Layer l = fixture->slice(e.height);
@@ -143,7 +139,7 @@ TEST_CASE("planes just off a saddle (2e-3 h to 0.05 h): ζ contours at once, non
   const test::SampledSurface& s = fixture->s;
   const MorseAnalysis& a = fixture->a;
   for (const CriticalPoint& e : a.entities.entities) {
-    if (!ordinary_saddle(e)) continue;
+    if (!is_ordinary_saddle(e)) continue;
     for (double off : {-0.05, -0.01, -0.002, 0.002, 0.01, 0.05}) {
       const double z = e.height + off * s.h;
       CAPTURE(to_string(e.type), e.height, off);
@@ -192,7 +188,7 @@ TEST_CASE("noisy scans (1 % of the size): planes through every saddle are sliced
   o.march.chord_tol = 0.01;
   int saddles = 0;
   for (const CriticalPoint& e : a.entities.entities) {
-    if (!ordinary_saddle(e)) continue;
+    if (!is_ordinary_saddle(e)) continue;
     ++saddles;
     CAPTURE(to_string(e.type), e.height);
     const Layer l = slice_layer(*s.surface, a, HeightFunction{}, e.height, o);
