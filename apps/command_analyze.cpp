@@ -140,7 +140,6 @@ int run_analyze(const Args& args) {
   InputOptions input;
   std::string file, json, ply, direction = "0,0,1";
   double persistence = 0;
-  unsigned threads = 0;
   po::options_description options("Options");
   options.add_options()("input", po::value(&file)->required(), "point cloud (.ply .xyz .pwn .off)")(
       "json", po::value(&json)->required(), "write the analysis as JSON to this file")(
@@ -148,7 +147,7 @@ int run_analyze(const Args& args) {
       "direction", po::value(&direction)->default_value("0,0,1"), "height direction x,y,z")(
       "persistence", po::value(&persistence),
       "critical points closer in height than this (mm) and within 3 h of each other form one entity "
-      "(default 0.5 h)")("threads", po::value(&threads), "threads (default: all cores)");
+      "(default 0.5 h)");
   options.add(input_options_description(input));
   po::positional_options_description positional;
   positional.add("input", 1);
@@ -168,7 +167,7 @@ int run_analyze(const Args& args) {
   MorseOptions mo;
   mo.f.d = parse_direction(direction);
   mo.entities.persistence = persistence;
-  mo.threads = threads;
+  mo.threads = input.threads;
   const MorseAnalysis a = analyse_morse(*in.surface, mo);
   StageTimes timing = in.timing;
   timing.insert(timing.end(), a.timing.begin(), a.timing.end());

@@ -1,5 +1,5 @@
-// mlslice slice INPUT -o OUT [-o OUT2 ...]: topologically guaranteed layers as CLI, SLC
-// and SVG, with a JSON report.
+// mlslice slice: topologically checked layers as CLI (contours or hatches), SLC, SVG, G-code, PNG (folder/zip)
+// and toolpath SVG previews, one input (-o) or a batch (--output-dir, --jobs); JSON reports; exit 0-3.
 #include <atomic>
 #include <filesystem>
 #include <iomanip>
@@ -46,6 +46,16 @@ std::vector<double> parse_planes(const std::string& text) {
   if (z.empty()) throw InputError("--planes: expected z1,z2,...");
   std::sort(z.begin(), z.end());
   return z;
+}
+
+// Makes `folder` and its parents as `mkdir -p` would; an error naming the option only when
+// it cannot be made (a file in the way, no permission).
+void make_folder(const std::string& folder, const std::string& option) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (!std::filesystem::is_directory(folder))
+    throw InputError(folder + ": cannot create the " + option + " folder" +
+                     (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
 }
 
 void write_report(const std::string& path, const PreparedInput& in, const MorseAnalysis& a,
@@ -116,7 +126,6 @@ int run_slice(const Args& args) {
   double layer_height = 0.1, chord_tol = 0.005, cli_units = 1.0;
   double z_origin = 0;
   bool strict = false, stamp = false, no_bias_correction = false;
-  unsigned threads = 0;
   po::options_description options("Options");
   options.add_options()("input", po::value(&files)->required(), "point clouds (.ply .xyz .pwn .off)")(
       "output,o", po::value(&outputs), "layer file: .cli, .slc, .svg or .gcode (repeat for several; one input)")(
@@ -140,8 +149,7 @@ int run_slice(const Args& args) {
       "cli-units", po::value(&cli_units)->default_value(1.0), "CLI $$UNITS: mm per coordinate unit")(
       "stamp", po::bool_switch(&stamp), "write the date into the CLI header ($$DATE)")(
       "report", po::value(&report),
-      "JSON report: layers, ζ, critical points, timing (a file; in batch mode a folder: one per job + summary.json)")(
-      "threads", po::value(&threads), "threads (default: all cores)");
+      "JSON report: layers, ζ, critical points, timing (a file; in batch mode a folder: one per job + summary.json)");
   options.add(input_options_description(input));
   std::vector<std::string> profiles;
   std::string save_profile;
@@ -199,12 +207,12 @@ int run_slice(const Args& args) {
   } else {
     if (output_dir.empty() || formats.empty())
       throw InputError("expected -o FILE, or --output-dir DIR with -f FORMAT (cli, slc, svg, gcode)");
-    if (!std::filesystem::is_directory(output_dir)) throw InputError(output_dir + ": --output-dir is not a folder");
     for (const std::string& f : formats)
       if (f != "cli" && f != "slc" && f != "svg" && f != "gcode")
         throw InputError("-f: unknown format '" + f + "', expected cli, slc, svg or gcode");
     if (output_name.find("{ext}") == std::string::npos && formats.size() > 1)
       throw InputError("--output-name: '" + output_name + "' has no {ext}, so the formats would overwrite each other");
+    make_folder(output_dir, "--output-dir");
     for (const std::string& in : files) {
       std::vector<std::string> outs;
       for (const std::string& f : formats) {
@@ -297,6 +305,8 @@ int run_slice(const Args& args) {
                      unsigned threads, std::ostream& out, std::ostream& err) -> int {
     FdmOptions fdm = fdm_shared;  // each job its own copy (threads)
     fdm.toolpath.threads = threads;
+    InputOptions job_input = input;
+    job_input.threads = threads;
     // Batch: P/<stem>/ per input, or P/<stem>.zip for a P ending in .zip.
     std::string png_dir = png_dir_shared;
     if (batch && !png_dir_shared.empty()) {
@@ -312,14 +322,21 @@ int run_slice(const Args& args) {
     Timer total, t;
     const std::string job = std::filesystem::path(file).filename().string();
     meter.update(job, "reading");
-    PreparedInput in = prepare_input(file, input);
+    PreparedInput in = prepare_input(file, job_input);
     require_closed(in);
     meter.update(job, "analysis");
     StageTimes timing = in.timing;
-    const MorseAnalysis a = analyse_morse(*in.surface, MorseOptions{});
+    MorseOptions mo;
+    mo.threads = threads;
+    const MorseAnalysis a = analyse_morse(*in.surface, mo);
     timing.insert(timing.end(), a.timing.begin(), a.timing.end());
     t.lap();
     for (const auto& f : a.failures) warn("analysis check failed: " + f);
+    if (strict && !a.failures.empty()) {  // no slicing for a stack known to be wrong
+      err << "error: " << file << ": " << a.failures.size()
+          << " analysis check(s) failed (--strict), no layer file written\n";
+      return 3;
+    }
     double zmin = 0, zmax = 0;
     if (!a.entities.entities.empty()) {
       zmin = a.entities.entities.front().height;
@@ -359,9 +376,8 @@ int run_slice(const Args& args) {
       if (l.status == LayerStatus::Mismatch)
         for (const auto& w : l.warnings) warn(w);
     }
-    if (strict && (mismatches > 0 || !a.failures.empty())) {
-      err << "error: " << file << ": " << mismatches << " layer(s) differ from ζ(z) and " << a.failures.size()
-          << " analysis check(s) failed (--strict), no layer file written\n";
+    if (strict && mismatches > 0) {
+      err << "error: " << file << ": " << mismatches << " layer(s) differ from ζ(z) (--strict), no layer file written\n";
       return 3;
     }
     CliOptions co;
@@ -460,7 +476,7 @@ int run_slice(const Args& args) {
     std::ostringstream out, err;
     int status = 0;
     try {
-      status = run_job(files.front(), job_outputs.front(), report, threads, out, err);
+      status = run_job(files.front(), job_outputs.front(), report, input.threads, out, err);
     } catch (...) {
       meter.finish();
       std::cerr << err.str();
@@ -473,12 +489,14 @@ int run_slice(const Args& args) {
   }
   // Batch: `jobs` inputs at a time, each with its share of the threads; a bad input is
   // reported and the others go on. Messages are printed in input order.
-  if (!report.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(report, ec);
-    if (!std::filesystem::is_directory(report)) throw InputError(report + ": cannot create the --report folder");
+  if (!report.empty()) make_folder(report, "--report");
+  // P.zip in a batch is P/<stem>.zip: P/ is ours to make (a folder P/ gets P/<stem>/, made
+  // by the PNG writer).
+  if (!png_dir_shared.empty() && std::filesystem::path(png_dir_shared).extension() == ".zip") {
+    const std::filesystem::path shared(png_dir_shared);
+    make_folder((shared.parent_path() / shared.stem()).string(), "--png-layers");
   }
-  const unsigned cores = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = input.threads ? input.threads : std::max(1u, std::thread::hardware_concurrency());
   const unsigned per_job = std::max(1u, cores / std::min<unsigned>(jobs, static_cast<unsigned>(files.size())));
   struct JobResult {
     int status = 0;

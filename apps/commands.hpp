@@ -1,6 +1,7 @@
 #pragma once
 // One function per command; each gets the arguments after the command name and returns
-// the process exit status (0 success, 1 bad input or usage, 2 internal error).
+// the process exit status (0 success, 1 bad input or usage, 2 internal error, 3 a topology
+// check failed: `slice --strict`, `analyze`). Signals are handled in main.cpp (128 + signal).
 #include <string>
 #include <vector>
 

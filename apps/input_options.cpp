@@ -28,7 +28,8 @@ po::options_description input_options_description(InputOptions& o) {
       "normal-fit", po::value(&o.normal_fit)->default_value("jet"), "normal estimation: jet or pca")(
       "mls-h", po::value(&o.mls_h), "MLS Gaussian width h in mm (default: 2 x average spacing)")(
       "index", po::value(&o.index)->default_value("grid"),
-      "neighbour search: grid (cell-sorted uniform grid) or kdtree (CGAL)");
+      "neighbour search: grid (cell-sorted uniform grid) or kdtree (CGAL)")(
+      "threads", po::value(&o.threads), "worker threads of every stage (default: all cores)");
   return d;
 }
 
@@ -92,12 +93,12 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
 
   if (estimate) {
     in.normal_report = estimate_normals(in.cloud, static_cast<std::size_t>(o.normal_k),
-                                        o.normal_fit == "pca" ? NormalFit::Pca : NormalFit::Jet);
+                                        o.normal_fit == "pca" ? NormalFit::Pca : NormalFit::Jet, o.threads);
     in.normals_estimated = true;
   }
   in.timing.emplace_back("normals", timer.lap());
 
-  in.average_spacing = average_spacing(in.cloud, 6);
+  in.average_spacing = average_spacing(in.cloud, 6, o.threads);
   if (!(in.average_spacing > 0)) throw InputError(path + ": the points have zero spacing (duplicates only?)");
   in.h_automatic = !(o.mls_h > 0);
   in.h = in.h_automatic ? kAutoHFactor * in.average_spacing : o.mls_h;
@@ -116,14 +117,14 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
   build_surface();
   in.timing.emplace_back("index", timer.lap());
   if (in.h_automatic) {
-    in.noise_sigma = estimate_noise(*in.surface).sigma;
+    in.noise_sigma = estimate_noise(*in.surface, kNoiseProbes, o.threads).sigma;
     if (in.noise_sigma > kNoiseThreshold * in.average_spacing) {
       in.h = kNoisyHFactor * in.average_spacing;
       build_surface();
     }
     in.timing.emplace_back("noise", timer.lap());
   }
-  in.boundary = find_open_boundary(in.cloud, *in.index, kBoundaryRadiusFactor * in.h);
+  in.boundary = find_open_boundary(in.cloud, *in.index, kBoundaryRadiusFactor * in.h, kBoundaryMaxGap, o.threads);
   in.timing.emplace_back("boundary", timer.lap());
   return in;
 }

@@ -35,6 +35,10 @@ struct InputOptions {
   std::string normal_fit = "jet";  // jet | pca
   double mls_h = 0.0;              // 0: automatic
   std::string index = "grid";      // grid | kdtree
+  // --threads: the one thread count of a run. Every parallel stage takes it from here:
+  // the input stages (normals, spacing, noise, open-boundary test), the Morse analysis,
+  // slicing, toolpaths and hatching. 0: all cores.
+  unsigned threads = 0;
 };
 
 boost::program_options::options_description input_options_description(InputOptions& options);

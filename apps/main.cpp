@@ -1,5 +1,7 @@
 // mlslice: slices point clouds on their MLS surface. This file dispatches the commands
-// and owns the exit codes: 0 success, 1 bad input or usage, 2 internal error.
+// and owns the exit codes: 0 success, 1 bad input or usage, 2 internal error, 3 a topology
+// check failed (`slice --strict`, `analyze`); SIGINT/SIGTERM: temporaries removed, then the process
+// ends by that signal (a shell sees 128 + signal: 130, 143).
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <iostream>

@@ -50,6 +50,10 @@ double distance_to_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
   return (a + t * ab - p).norm();
 }
 
+// A last point closer to the start than this fraction of the shortest step is dropped
+// (it would make a near-duplicate vertex).
+constexpr double kCloseMergeFraction = 0.5;
+
 }  // namespace
 
 double neck_limit(const SlicePlane& plane, const Eigen::Vector3d& x, double h, double otherwise) {
@@ -129,6 +133,11 @@ MarchResult march_one_way(const MlsSurface& surface, const SlicePlane& plane, co
     const Eigen::Vector3d to_start = start.x - next.x;
     if (may_close && travelled > 3 * s_min && to_start.norm() <= std::max(s, chord) && to_start.dot(t_next) > 0 &&
         travelled > 2.0 * to_start.norm() + 2 * s_min) {
+      // Keep the last point unless it all but coincides with the start: without it the
+      // closing edge x -> start is up to chord + s long and its chord error up to 4 x the
+      // tolerance (measured on a sphere's equator: 2.1 x at --chord-tol 0.005); with it
+      // the closing edge is at most max(s, chord), a step the tolerance allows here.
+      if (to_start.norm() > kCloseMergeFraction * s_min) out.push_back(next.x);
       return {MarchEnd::Closed, -1};
     }
     out.push_back(next.x);

@@ -145,7 +145,7 @@ Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, con
     const double last = std::min(4.0 * delta, std::max(cap, first));
     for (double d = first; d <= last * 1.0001; d *= 2.0) {
       at = z0 + sign * d;
-      cs = contours_near(surface, SlicePlane{f, at}, probe, 2.5 * h + d, o.march, open);
+      cs = contours_near(surface, SlicePlane{f, at}, probe, 2.5 * h + d, o.march, open, 1);  // inside the cluster loop
       if (open == 0) break;
     }
     return cs;
@@ -227,7 +227,7 @@ Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, con
 
 std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& plane,
                                    const std::vector<Eigen::Vector3d>& near, double radius, const MarchOptions& march,
-                                   int& open) {
+                                   int& open, unsigned threads) {
   const double h = surface.h();
   const PointCloud& cloud = surface.cloud();
   // Seeds from integral lines: from each given point, a step of 0.5 h in four tangent
@@ -255,7 +255,7 @@ std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& 
     lo.max_attempts = 300;
     lo.tolerance_factor = 1e-2;
     std::vector<IntegralLine> lines(starts.size());
-    parallel_for(starts.size(), 0, [&](std::size_t i) {
+    parallel_for(starts.size(), threads, [&](std::size_t i) {
       const bool up = plane.f(starts[i]) < plane.height;
       lines[i] = trace_integral_line(surface, plane.f, starts[i], up, lo);
     });

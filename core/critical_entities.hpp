@@ -47,8 +47,10 @@ EntityResult build_critical_entities(const MlsSurface& surface, const HeightFunc
 // The closed contours of the plane that pass within `radius` of any of `near` (seeded
 // from the samples there). Pieces that do not close (the plane touches a critical point,
 // or an artefact sheet near a sharp edge) are not returned; they are counted in `open`.
+// threads: workers for the seeding integral lines (0: all cores; 1 from inside a loop
+// that is already parallel, so that loops do not multiply threads).
 std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& plane,
                                    const std::vector<Eigen::Vector3d>& near, double radius, const MarchOptions& march,
-                                   int& open);
+                                   int& open, unsigned threads);
 
 }  // namespace mlslice

@@ -3,10 +3,10 @@
 //
 // Departure from the paper: the paper uses the plain Gaussian exp(-s/h^2), which never
 // reaches zero; any finite neighbourhood then truncates it and makes g(x) jump where a
-// sample crosses the cutoff (../shared/docs/mls-notes.md measured jumps of 1.7 relative).
-// We multiply the Gaussian by a quintic smoothstep taper in s that falls from 1 at
-// r = taper_start (2.5 h) to 0 at r = cutoff (3 h). The taper's first and second
-// derivatives vanish at both ends, so θ, and with it g, ∇g and H(g), are continuous
+// sample crosses the cutoff (measured: jumps of up to 1.7 relative, docs/mls-surface.md,
+// "Measured facts"). We multiply the Gaussian by a quintic smoothstep taper in s that
+// falls from 1 at r = taper_start (2.5 h) to 0 at r = cutoff (3 h). The taper's first and
+// second derivatives vanish at both ends, so θ, and with it g, ∇g and H(g), are continuous
 // (g is C²). Inside 2.5 h the weight is exactly the paper's Gaussian; the taper only
 // touches weights below exp(-6.25) = 0.19 % of the peak.
 #include <cmath>

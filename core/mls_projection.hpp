@@ -4,7 +4,7 @@
 // g also vanishes about h away from the surface: f(d) = 2d(1 - d²/h²) is zero at
 // d = ±h, where the energy of Eq. (4) along n has a maximum instead of a minimum.
 // Plain Newton on g lands on that false sheet from many starts half an h away
-// (../shared/docs/mls-notes.md). We therefore project in two phases:
+// (docs/mls-surface.md, "Measured facts"). We therefore project in two phases:
 //  1. onto the weighted-centroid plane {y : (y - c(x))·n(x) = 0}, c = Σθ_i q_i / Σθ_i,
 //     repeated until the move is below 0.05 h. The centroid plane has no false sheet:
 //     it is a (biased) local fit, reliable from anywhere inside the support;

@@ -35,7 +35,7 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
   a.timing.emplace_back("entities", clock.lap());
   a.morse_smale = build_morse_smale(surface, o.f, a.entities.entities, o.threads);
   a.timing.emplace_back("integral_lines", clock.lap());
-  a.reeb = build_reeb_graph(surface, o.f, a.entities.entities, a.morse_smale);
+  a.reeb = build_reeb_graph(surface, o.f, a.entities.entities, a.morse_smale, o.threads);
   a.timing.emplace_back("reeb", clock.lap());
 
   const auto& ents = a.entities.entities;

@@ -13,6 +13,7 @@ struct NoiseEstimate {
 };
 
 // Projects up to `probes` samples (evenly spread over the cloud's order).
-NoiseEstimate estimate_noise(const MlsSurface& surface, std::size_t probes = 2000, unsigned threads = 0);
+constexpr std::size_t kNoiseProbes = 2000;  // enough for sigma within a few %, cheap at any size
+NoiseEstimate estimate_noise(const MlsSurface& surface, std::size_t probes = kNoiseProbes, unsigned threads = 0);
 
 }  // namespace mlslice

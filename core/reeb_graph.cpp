@@ -158,7 +158,8 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
 }
 
 ReebGraph build_reeb_graph(const MlsSurface& surface, const HeightFunction& f,
-                           const std::vector<CriticalPoint>& entities, const MorseSmaleComplex& msc) {
+                           const std::vector<CriticalPoint>& entities, const MorseSmaleComplex& msc,
+                           unsigned threads) {
   ReebGraph graph;
   const double h = surface.h();
   std::vector<GraphArc> arcs = msc.arcs;
@@ -196,7 +197,7 @@ ReebGraph build_reeb_graph(const MlsSurface& surface, const HeightFunction& f,
         } else {
           int open = 0;
           lobes = contours_near(surface, SlicePlane{f, node.height - delta}, {node.position}, 3.0 * h, MarchOptions{},
-                                open);
+                                open, threads);
         }
         const double level =
             node.degenerate && !lobes.empty() && !lobes[0].points.empty() ? f(lobes[0].points[0]) : node.height - delta;

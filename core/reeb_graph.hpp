@@ -35,8 +35,10 @@ struct ReebGraph {
 MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunction& f,
                                     const std::vector<CriticalPoint>& entities, unsigned threads = 0);
 
+// threads: workers of the lobe search at saddles (0: all cores).
 ReebGraph build_reeb_graph(const MlsSurface& surface, const HeightFunction& f,
-                           const std::vector<CriticalPoint>& entities, const MorseSmaleComplex& msc);
+                           const std::vector<CriticalPoint>& entities, const MorseSmaleComplex& msc,
+                           unsigned threads = 0);
 
 // ζ(z): the number of contours at height z from the entities below it, with Table 2's
 // signs (a minimum or bottom saddle adds one, a top saddle or maximum removes one; a

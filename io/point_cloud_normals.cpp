@@ -6,6 +6,7 @@
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <numeric>
@@ -25,9 +26,22 @@ std::vector<Point> to_cgal(const PointCloud& cloud) {
   return pts;
 }
 
+// Runs CGAL's parallel or sequential variant of a step on `threads` workers: one thread
+// takes the sequential code (TBB starts no worker), more run in a TBB arena of that size
+// (0: TBB's default, all cores), so --threads bounds CGAL's stages as it does ours.
+template <typename Step>
+void with_threads(unsigned threads, Step step) {
+  if (threads == 1) {
+    step(CGAL::Sequential_tag{});
+    return;
+  }
+  tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : static_cast<int>(threads));
+  arena.execute([&] { step(CGAL::Parallel_if_available_tag{}); });
+}
+
 }  // namespace
 
-NormalEstimate estimate_normals(PointCloud& cloud, std::size_t k, NormalFit fit) {
+NormalEstimate estimate_normals(PointCloud& cloud, std::size_t k, NormalFit fit, unsigned threads) {
   NormalEstimate report;
   std::vector<Point> pts = to_cgal(cloud);
   std::vector<Vector> nrm(pts.size(), Vector(0, 0, 0));
@@ -36,10 +50,13 @@ NormalEstimate estimate_normals(PointCloud& cloud, std::size_t k, NormalFit fit)
   const auto params =
       CGAL::parameters::point_map(CGAL::make_property_map(pts)).normal_map(CGAL::make_property_map(nrm));
   k = std::min(k, pts.size() - 1);
-  if (fit == NormalFit::Jet)
-    CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(idx, static_cast<unsigned>(k), params);
-  else
-    CGAL::pca_estimate_normals<CGAL::Parallel_if_available_tag>(idx, static_cast<unsigned>(k), params);
+  with_threads(threads, [&](auto tag) {
+    using Tag = decltype(tag);
+    if (fit == NormalFit::Jet)
+      CGAL::jet_estimate_normals<Tag>(idx, static_cast<unsigned>(k), params);
+    else
+      CGAL::pca_estimate_normals<Tag>(idx, static_cast<unsigned>(k), params);
+  });
 
   // Orient part by part: each MST pass orients what it reaches from the highest point of
   // the remaining range and moves the rest to the end.
@@ -74,10 +91,14 @@ NormalEstimate estimate_normals(PointCloud& cloud, std::size_t k, NormalFit fit)
   return report;
 }
 
-double average_spacing(const PointCloud& cloud, std::size_t k) {
+double average_spacing(const PointCloud& cloud, std::size_t k, unsigned threads) {
   std::vector<Point> pts = to_cgal(cloud);
   k = std::min(k, pts.size() - 1);
-  return CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(pts, static_cast<unsigned>(k));
+  double spacing = 0;
+  with_threads(threads, [&](auto tag) {
+    spacing = CGAL::compute_average_spacing<decltype(tag)>(pts, static_cast<unsigned>(k));
+  });
+  return spacing;
 }
 
 }  // namespace mlslice

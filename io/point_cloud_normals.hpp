@@ -20,9 +20,12 @@ struct NormalEstimate {
 // not. The point of largest z of a closed surface always has an outward normal with
 // positive z, so this is outward for every closed part; it cannot help an open scan
 // (a bowl scanned from inside), nor parts whose k-neighbour graphs touch.
-NormalEstimate estimate_normals(PointCloud& cloud, std::size_t k, NormalFit fit);
+//
+// threads: worker threads of the fit (0: all cores; 1: this thread only, no TBB worker).
+NormalEstimate estimate_normals(PointCloud& cloud, std::size_t k, NormalFit fit, unsigned threads = 0);
 
-// Mean over all points of the mean distance to their k nearest neighbours.
-double average_spacing(const PointCloud& cloud, std::size_t k = 6);
+// Mean over all points of the mean distance to their k nearest neighbours, mm; threads
+// as for estimate_normals.
+double average_spacing(const PointCloud& cloud, std::size_t k = 6, unsigned threads = 0);
 
 }  // namespace mlslice

@@ -1,6 +1,6 @@
 #pragma once
 // Layer files: CLI 2.0 (ASCII or binary), SLC 2.0, and an SVG contact sheet of the layers.
-// Format facts in ../shared/docs/formats.md. All written atomically (temporary + rename).
+// Format facts in docs/formats.md. All written atomically (temporary + rename).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,9 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
+# Every entry fails when its test case makes no assertion: a test that checks nothing
+# cannot pass. (Catch2 2.13 takes one --warn only; a filter that matches no test case is
+# ruled out by the count check at the end of this file.)
+set(catch_warnings --warn NoAssertions)
 
 add_library(mlslice_test_main OBJECT support/catch_main.cpp support/temp_dir.cpp)
 target_link_libraries(mlslice_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen)
@@ -27,7 +31,7 @@ add_executable(mlslice_core_tests
   core/validate_cloud_test.cpp
 )
 target_link_libraries(mlslice_core_tests PRIVATE mlslice_core mlslice_test_main)
-catch_discover_tests(mlslice_core_tests TEST_PREFIX "core: ")
+catch_discover_tests(mlslice_core_tests TEST_PREFIX "core: " EXTRA_ARGS ${catch_warnings})
 
 # io/: readers, writers, normals, the CGAL kd-tree.
 add_executable(mlslice_io_tests
@@ -42,7 +46,7 @@ add_executable(mlslice_io_tests
 )
 target_link_libraries(mlslice_io_tests PRIVATE mlslice_io mlslice_test_main)
 target_compile_definitions(mlslice_io_tests PRIVATE MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
-catch_discover_tests(mlslice_io_tests TEST_PREFIX "io: ")
+catch_discover_tests(mlslice_io_tests TEST_PREFIX "io: " EXTRA_ARGS ${catch_warnings})
 
 # toolpath/: regions, offsets, perimeters, infill, solid layers (Clipper).
 add_executable(mlslice_toolpath_tests
@@ -55,7 +59,7 @@ add_executable(mlslice_toolpath_tests
   toolpath/solid_layers_test.cpp
 )
 target_link_libraries(mlslice_toolpath_tests PRIVATE mlslice_toolpath mlslice_test_main)
-catch_discover_tests(mlslice_toolpath_tests TEST_PREFIX "toolpath: ")
+catch_discover_tests(mlslice_toolpath_tests TEST_PREFIX "toolpath: " EXTRA_ARGS ${catch_warnings})
 
 # apps/: the command line, run as a user runs it.
 add_executable(mlslice_cli_tests
@@ -72,8 +76,15 @@ target_compile_definitions(mlslice_cli_tests PRIVATE MLSLICE_BINARY="$<TARGET_FI
                                                      MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                      MLSLICE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(mlslice_cli_tests mlslice)
-catch_discover_tests(mlslice_cli_tests TEST_PREFIX "cli: ")
+catch_discover_tests(mlslice_cli_tests TEST_PREFIX "cli: " EXTRA_ARGS ${catch_warnings})
 
-# The layering rules of DEVELOPERS.md, checked on the sources.
-add_test(NAME "layering: core, io, toolpath include only what they may; test names"
+# The layering rules of docs/architecture.md ("Layering rules"), checked on the sources.
+add_test(NAME "layering: core, io, toolpath include only what they may, and test names"
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+
+# Every Catch2 test case is exactly one ctest entry (a ';' in a name would split it into
+# entries that run nothing): tests/check_test_count.cmake.
+add_test(NAME "test count: every Catch2 test case runs as one ctest entry"
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 "-DBINARIES=$<TARGET_FILE:mlslice_core_tests>|$<TARGET_FILE:mlslice_io_tests>|$<TARGET_FILE:mlslice_toolpath_tests>|$<TARGET_FILE:mlslice_cli_tests>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_count.cmake)

@@ -1,4 +1,4 @@
-# Fails if a folder includes what its layer may not (DEVELOPERS.md, "Layers"), or a test
+# Fails if a folder includes what its layer may not (docs/architecture.md, "Layering rules"), or a test
 # name would be taken for an option (below):
 #   core/      Eigen and the standard library only
 #   toolpath/  core/ and Clipper; never io/ or CGAL

@@ -1,6 +1,8 @@
 // Print-farm use: many inputs in one run, a bad one among them, reports, determinism
 // whatever --jobs and --threads, and an interrupted run leaving no partial file.
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -102,39 +104,154 @@ TEST_CASE("batch usage errors", "[cli][batch][bad]") {
   auto r = run_mlslice({"slice", d.file("in/a.ply"), d.file("in/b.ply"), "-o", d.file("x.cli")});
   CHECK(r.status == 1);
   CHECK(r.err == "error: -o names the outputs of one input; for several use --output-dir and -f\n");
-  r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("nowhere"), "-f", "cli"});
-  CHECK(r.err == "error: " + d.file("nowhere") + ": --output-dir is not a folder\n");
+  // A file where the folder should be: the one case --output-dir cannot make.
+  r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("in/bad.xyz"), "-f", "cli"});
+  CHECK(r.err == "error: " + d.file("in/bad.xyz") + ": cannot create the --output-dir folder (Not a directory)\n");
+  r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("in/bad.xyz/sub"), "-f", "cli"});
+  CHECK(r.err == "error: " + d.file("in/bad.xyz/sub") + ": cannot create the --output-dir folder (Not a directory)\n");
   r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("in"), "-f", "stl"});
   CHECK(r.err == "error: -f: unknown format 'stl', expected cli, slc, svg or gcode\n");
   r = run_mlslice({"slice", d.file("in/a.ply")});
   CHECK(r.err == "error: expected -o FILE, or --output-dir DIR with -f FORMAT (cli, slc, svg, gcode)\n");
 }
 
-TEST_CASE("an interrupted run leaves no partial file and exits 128 + signal", "[cli][batch][signal]") {
+TEST_CASE("a signal while an output is being written removes its temporary and ends the run", "[cli][batch][signal]") {
   TempDir d;
-  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "60000", "-o", d.file("b.ply")}).status == 0);
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
   fs::create_directories(d.file("out"));
-  for (int delay_ms : {300, 900, 1500}) {
+  for (int sig : {SIGTERM, SIGINT}) {
+    CAPTURE(sig);
+    // The writer's temporary (io/atomic_file.cpp: .<name>.tmp-<pid>-<n>, n = 0 for the
+    // first file of a run) is made a FIFO before mlslice starts, so the write blocks once
+    // the pipe is full: the signal comes while the output is half written, every time.
+    int ready[2];
+    REQUIRE(pipe(ready) == 0);
     const pid_t pid = fork();
     REQUIRE(pid >= 0);
+    const std::string temp_of = d.file("out/.b.cli.tmp-");
     if (pid == 0) {
+      close(ready[0]);
+      const std::string temp = temp_of + std::to_string(getpid()) + "-0";
+      if (mkfifo(temp.c_str(), 0600) != 0) _exit(126);
+      if (write(ready[1], "x", 1) != 1) _exit(126);
+      close(ready[1]);
       if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr)) _exit(127);
       std::string bin = MLSLICE_BINARY, in = d.file("b.ply"), out = d.file("out/b.cli");
-      execl(bin.c_str(), bin.c_str(), "slice", in.c_str(), "-o", out.c_str(), "--layer-height", "0.05",
-            "--hatch-spacing", "0.05", static_cast<char*>(nullptr));
+      execl(bin.c_str(), bin.c_str(), "slice", in.c_str(), "-o", out.c_str(), "--layer-height", "0.1", "--threads",
+            "1", static_cast<char*>(nullptr));
       _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    kill(pid, SIGTERM);
+    close(ready[1]);
+    char c = 0;
+    REQUIRE(read(ready[0], &c, 1) == 1);  // the FIFO exists
+    close(ready[0]);
+    const std::string temp = temp_of + std::to_string(pid) + "-0";
+    const int fifo = open(temp.c_str(), O_RDONLY | O_NONBLOCK);
+    REQUIRE(fifo >= 0);
+    // Read the first 4 KB of the layer file (the writer has started), then stop reading.
+    std::string got;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (got.size() < 4096 && std::chrono::steady_clock::now() < deadline) {
+      char buf[4096];
+      const ssize_t n = read(fifo, buf, sizeof buf);
+      if (n > 0)
+        got.append(buf, static_cast<std::size_t>(n));
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    REQUIRE(got.rfind("$$HEADERSTART", 0) == 0);
+    REQUIRE(fs::exists(temp));
+    kill(pid, sig);
     int status = 0;
     waitpid(pid, &status, 0);
-    CAPTURE(delay_ms);
-    // Killed by the signal (the handler re-raises it), or done before it came.
-    CHECK(((WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) || (WIFEXITED(status) && WEXITSTATUS(status) == 0)));
-    for (const auto& e : fs::directory_iterator(d.file("out")))
-      CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
-    if (fs::exists(d.file("out/b.cli"))) CHECK(run_mlslice({"inspect", d.file("out/b.cli")}).status == 0);
+    close(fifo);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);  // a shell reports 128 + signal: 143, 130
+    CHECK(!fs::exists(temp));
+    CHECK(!fs::exists(d.file("out/b.cli")));
+    CHECK(fs::is_empty(d.file("out")));
   }
+}
+
+TEST_CASE("batch folders: --output-dir and the --png-layers P.zip folder are made as mkdir -p would", "[cli][batch]") {
+  TempDir d;
+  make_inputs(d);
+  const auto r = run_mlslice({"slice", d.file("in/a.ply"), d.file("in/b.ply"), "--output-dir", d.file("new/deeper"),
+                              "-f", "cli", "--layer-height", "0.5", "--png-layers", d.file("png.zip"), "--jobs", "2"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  for (const char* stem : {"a", "b"}) {
+    CHECK(run_mlslice({"inspect", d.file(std::string("new/deeper/") + stem + ".cli")}).status == 0);
+    CHECK(slurp(d.file(std::string("png/") + stem + ".zip")).rfind("PK", 0) == 0);
+  }
+  // A folder P/ gets P/<stem>/ per input, also made.
+  REQUIRE(run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("o2"), "-f", "slc", "--layer-height", "0.5",
+                       "--png-layers", d.file("p/q")})
+              .status == 0);
+  CHECK(fs::exists(d.file("p/q/a/layer_00001.png")));
+}
+
+TEST_CASE("threads: --threads 1 keeps every stage on one thread", "[cli][batch][threads]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply"), "--no-normals"}).status == 0);
+  // Normals estimated (CGAL, TBB), spacing, noise, open-boundary test, the Morse analysis,
+  // slicing, then FDM toolpaths or hatches: the most threads seen at once.
+  const std::vector<std::vector<std::string>> runs = {
+      {"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--threads", "1"},
+      {"slice", d.file("b.ply"), "-o", d.file("b.cli"), "--hatch-spacing", "0.2", "--threads", "1"},
+      {"analyze", d.file("b.ply"), "--json", d.file("a.json"), "--threads", "1"},
+      {"info", d.file("b.ply"), "--threads", "1"}};
+  for (const auto& args : runs) {
+    std::size_t most = 0;
+    const auto r = run_mlslice_counting_threads(args, most);
+    CAPTURE(args[0], args[3], r.err);
+    CHECK(r.status == 0);
+    CHECK(most == 1);
+  }
+  // Without --threads the same run uses more than one (the count is not just blind).
+  std::size_t most = 0;
+  REQUIRE(run_mlslice_counting_threads({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--threads", "2"}, most)
+              .status == 0);
+  CHECK(most >= 2);
+  // A batch of 2 jobs sharing 2 threads: one each.
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "5000", "-o", d.file("s.ply"), "--no-normals"}).status == 0);
+  REQUIRE(run_mlslice_counting_threads({"slice", d.file("b.ply"), d.file("s.ply"), "--output-dir", d.file("o"), "-f",
+                                        "cli", "--jobs", "2", "--threads", "2"},
+                                       most)
+              .status == 0);
+  CHECK(most <= 2);
+}
+
+TEST_CASE("a topology check that fails: exit 3, the message, no layer file", "[cli][batch][strict]") {
+  TempDir d;
+  // A noisy torus (noise 0.4 mm, spacing 0.62 mm) with h forced to 0.8 mm, far under the
+  // 1.85 mm the command line picks for it: the MLS surface is full of noise pits, and the
+  // Morse analysis finds extrema that the Reeb graph cannot reconcile with ζ(z).
+  REQUIRE(run_mlslice({"sample", "torus-standing", "-n", "5000", "--noise", "0.4", "--seed", "3", "-o",
+                       d.file("t.ply")})
+              .status == 0);
+  auto r = run_mlslice({"analyze", d.file("t.ply"), "--json", d.file("a.json"), "--mls-h", "0.8"});
+  CHECK(r.status == 3);
+  CHECK(r.err.find("check failed: ") != std::string::npos);
+  CHECK(r.err.find("error: " + d.file("t.ply") + ": the topology checks failed (") != std::string::npos);
+  r = run_mlslice({"slice", d.file("t.ply"), "-o", d.file("t.cli"), "-o", d.file("t.gcode"), "--mls-h", "0.8",
+                   "--strict"});
+  CHECK(r.status == 3);
+  const std::string last = r.err.substr(r.err.rfind("error: "));
+  CHECK(last.find("error: " + d.file("t.ply") + ": ") == 0);
+  CHECK(last.find(" analysis check(s) failed (--strict), no layer file written\n") != std::string::npos);
+  CHECK(!fs::exists(d.file("t.cli")));
+  CHECK(!fs::exists(d.file("t.gcode")));
+  // In a batch: the job is "topology" in the summary, the others are written, exit 3.
+  fs::create_directories(d.file("in"));
+  fs::copy_file(d.file("t.ply"), d.file("in/t.ply"));
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "20000", "-o", d.file("in/s.ply")}).status == 0);  // h 3 x spacing
+  r = run_mlslice({"slice", d.file("in/t.ply"), d.file("in/s.ply"), "--output-dir", d.file("out"), "-f", "cli",
+                   "--mls-h", "0.8", "--strict", "--report", d.file("rep")});
+  CHECK(r.status == 3);
+  CHECK(!fs::exists(d.file("out/t.cli")));
+  CHECK(fs::exists(d.file("out/s.cli")));
+  CHECK(slurp(d.file("rep/summary.json")).find("\"status\": \"topology\"") != std::string::npos);
 }
 
 TEST_CASE("progress as JSON: one object a line, stages in order, layers counted to the end", "[cli][batch][progress]") {

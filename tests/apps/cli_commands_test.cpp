@@ -1,7 +1,10 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "support/cli_ascii.hpp"
 #include "support/run_command.hpp"
 
 using mlslice::test::run_mlslice;
@@ -53,10 +56,100 @@ TEST_CASE("info estimates normals when the file has none", "[cli]") {
 TEST_CASE("units and scale turn input units into mm", "[cli]") {
   test::TempDir d;
   const auto f = d.file("s.ply");
-  REQUIRE(run_mlslice({"sample", "sphere", "-n", "2000", "-o", f}).status == 0);
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "4000", "-o", f}).status == 0);
   const auto r = run_mlslice({"info", f, "--json", "--units", "inch", "--scale", "0.5", "--probe", "10"});
   REQUIRE(r.status == 0);
   CHECK(r.out.find("\"unit_factor\": 12.7") != std::string::npos);
+  // The layers: the sphere of radius 10 (input units) is one of 127 mm, cut at the same
+  // relative heights, every vertex at the scaled radius.
+  const double factor = 25.4 * 0.5, radius = 10.0;
+  REQUIRE(run_mlslice({"slice", f, "-o", d.file("mm.cli"), "--planes", "-6,0,5"}).status == 0);
+  REQUIRE(run_mlslice({"slice", f, "-o", d.file("in.cli"), "--planes", "-76.2,0,63.5", "--units", "inch", "--scale",
+                       "0.5"})
+              .status == 0);
+  const auto mm = test::parse_cli_ascii(slurp(d.file("mm.cli"))), in = test::parse_cli_ascii(slurp(d.file("in.cli")));
+  REQUIRE(mm.size() == 3);
+  REQUIRE(in.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(in[k].z == Approx(factor * mm[k].z).margin(1e-6));
+    REQUIRE(in[k].polylines.size() == 1);
+    REQUIRE(mm[k].polylines.size() == 1);
+    const double expected = std::sqrt(radius * radius - mm[k].z * mm[k].z);
+    double worst_mm = 0, worst_in = 0;
+    for (const auto& p : mm[k].polylines[0]) worst_mm = std::max(worst_mm, std::abs(p.norm() - expected));
+    for (const auto& p : in[k].polylines[0]) worst_in = std::max(worst_in, std::abs(p.norm() - factor * expected));
+    CAPTURE(k, worst_mm, worst_in);
+    // Within 2e-3 of the radius (the MLS shrinkage h^2/2r at the automatic h is 0.9e-3 r,
+    // mostly removed by the bias correction), and the scaled run as accurate relative to
+    // its size as the unscaled one.
+    CHECK(worst_mm < 2e-3 * radius);
+    CHECK(worst_in < 2e-3 * factor * radius);
+    CHECK(worst_in == Approx(factor * worst_mm).epsilon(0.05).margin(1e-3 * factor));
+  }
+}
+
+TEST_CASE("slice options: --planes, --z-origin, --chord-tol and --index kdtree change the layers as documented", "[cli][slice]") {
+  test::TempDir d;
+  const auto f = d.file("s.ply");
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "4000", "-o", f}).status == 0);
+  // --planes: exactly these heights, in order, whatever order they were given in.
+  REQUIRE(run_mlslice({"slice", f, "-o", d.file("p.cli"), "--planes", "4.25,-3.5,0"}).status == 0);
+  const auto planes = test::parse_cli_ascii(slurp(d.file("p.cli")));
+  REQUIRE(planes.size() == 3);
+  CHECK(planes[0].z == Approx(-3.5).margin(1e-6));
+  CHECK(planes[1].z == Approx(0.0).margin(1e-6));
+  CHECK(planes[2].z == Approx(4.25).margin(1e-6));
+  // --z-origin: planes at z0 + (k + 1/2) H up to the top of the sphere (z = 10).
+  REQUIRE(run_mlslice({"slice", f, "-o", d.file("z.cli"), "--z-origin", "-5", "--layer-height", "2"}).status == 0);
+  const auto from_origin = test::parse_cli_ascii(slurp(d.file("z.cli")));
+  REQUIRE(from_origin.size() == 7);
+  for (std::size_t k = 0; k < from_origin.size(); ++k)
+    CHECK(from_origin[k].z == Approx(-5.0 + (static_cast<double>(k) + 0.5) * 2.0).margin(1e-6));
+  // --chord-tol: on the equator, the polygon stays within the tolerance of the contour
+  // itself (marched at 1e-5 mm as the reference), and a tolerance 10 x finer takes about
+  // sqrt(10) x the vertices (a chord's length goes as the square root of its error). Both
+  // without the bias correction, which moves each vertex by its own estimate afterwards
+  // (docs/slicing.md: that adds up to ~1e-3 mm of vertex-to-vertex jitter on this sample).
+  auto equator = [&](const std::string& tol) {
+    const std::string out = d.file("c" + tol + ".cli");
+    REQUIRE(run_mlslice({"slice", f, "-o", out, "--planes", "0", "--chord-tol", tol, "--no-bias-correction"}).status ==
+            0);
+    const auto layers = test::parse_cli_ascii(slurp(out));
+    REQUIRE(layers.size() == 1);
+    REQUIRE(layers[0].polylines.size() == 1);
+    return layers[0].polylines[0];
+  };
+  const auto reference = equator("0.00001");
+  std::size_t vertices[2] = {0, 0};
+  const double tolerances[2] = {0.002, 0.0002};
+  for (int t = 0; t < 2; ++t) {
+    const auto poly = equator(t == 0 ? "0.002" : "0.0002");
+    vertices[t] = poly.size() - 1;
+    double worst = 0;
+    for (const Eigen::Vector2d& p : reference) {
+      double nearest = INFINITY;
+      for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+        const Eigen::Vector2d ab = poly[i + 1] - poly[i];
+        const double s = std::clamp((p - poly[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+        nearest = std::min(nearest, (poly[i] + s * ab - p).norm());
+      }
+      worst = std::max(worst, nearest);
+    }
+    CAPTURE(tolerances[t], worst, vertices[t]);
+    // 1.1 x: the step's error estimate (turn x chord / 8) takes the curvature as constant
+    // over the step; measured 1.02 and 1.08 x here.
+    CHECK(worst <= 1.1 * tolerances[t]);
+    CHECK(worst > 0.3 * tolerances[t]);  // the tolerance is used, not far undercut
+  }
+  const double ratio = static_cast<double>(vertices[1]) / static_cast<double>(vertices[0]);
+  CAPTURE(vertices[0], vertices[1]);
+  CHECK(ratio > 2.5);
+  CHECK(ratio < 4.0);
+  // --index kdtree: CGAL's kd-tree finds the same neighbours as the grid, so the same bytes.
+  REQUIRE(run_mlslice({"slice", f, "-o", d.file("g.cli"), "--layer-height", "2"}).status == 0);
+  REQUIRE(run_mlslice({"slice", f, "-o", d.file("k.cli"), "--layer-height", "2", "--index", "kdtree"}).status == 0);
+  CHECK(slurp(d.file("k.cli")).size() > 1000);
+  CHECK(slurp(d.file("k.cli")) == slurp(d.file("g.cli")));
 }
 
 TEST_CASE("sample is deterministic and writes every format", "[cli]") {

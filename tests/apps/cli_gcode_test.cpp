@@ -165,7 +165,7 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
   }
 }
 
-TEST_CASE("a saved profile (--save) writes the effective settings; --load of it gives the same G-code", "[cli][gcode][profile]") {
+TEST_CASE("a saved profile (--save) writes the effective settings, and --load of it gives the same G-code", "[cli][gcode][profile]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "5000", "-o", d.file("b.ply")}).status == 0);
   REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("1.gcode"), "--layer-height", "0.3", "--perimeters", "3",
@@ -177,4 +177,39 @@ TEST_CASE("a saved profile (--save) writes the effective settings; --load of it 
   CHECK(ini.find("\nfill_angle = 33.3333333333\n") != std::string::npos);
   REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("2.gcode"), "--load", d.file("used.ini")}).status == 0);
   CHECK(slurp(d.file("1.gcode")) == slurp(d.file("2.gcode")));
+}
+
+TEST_CASE("G-code placement: the part's bounding box is centred on --center", "[cli][gcode]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  const double cx = 70.0, cy = 130.0, width = 0.45;
+  REQUIRE(run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--layer-height", "0.3", "--center", "70,130",
+                       "--extrusion-width", "0.45"})
+              .status == 0);
+  // The extruding moves of the external perimeters (not the skirt around the part).
+  std::istringstream in(slurp(d.file("b.gcode")));
+  std::string type;
+  double x = 0, y = 0, lo_x = 1e9, lo_y = 1e9, hi_x = -1e9, hi_y = -1e9;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(";TYPE:", 0) == 0) type = line.substr(6);
+    if (line.rfind("G1 ", 0) != 0) continue;
+    std::istringstream words(line.substr(3));
+    bool extrudes = false;
+    for (std::string w; words >> w && w[0] != ';';) {
+      if (w[0] == 'X') x = std::stod(w.substr(1));
+      if (w[0] == 'Y') y = std::stod(w.substr(1));
+      if (w[0] == 'E' && std::stod(w.substr(1)) > 0) extrudes = true;
+    }
+    if (!extrudes || type != "External perimeter") continue;
+    lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+  }
+  CAPTURE(lo_x, hi_x, lo_y, hi_y);
+  CHECK(std::abs(0.5 * (lo_x + hi_x) - cx) < width);
+  CHECK(std::abs(0.5 * (lo_y + hi_y) - cy) < width);
+  // ... and it is the part: the 30 x 24 mm box less half a bead on each side, within 1 mm:
+  // at 8000 samples h is 1.5 mm (the sharp edges read as noise) and the MLS contours
+  // overshoot the box's edges by up to 0.78 mm (measured with inspect: y up to 12.78 for
+  // 12), which is the sharp-edge accuracy defect docs/slicing.md describes.
+  CHECK(hi_x - lo_x == Approx(30.0 - width).margin(1.0));
+  CHECK(hi_y - lo_y == Approx(24.0 - width).margin(1.0));
 }

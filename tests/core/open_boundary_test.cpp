@@ -33,7 +33,7 @@ OpenBoundary boundary(const PointCloud& c, double h) {
 
 }  // namespace
 
-TEST_CASE("closed scans have no open boundary; cut open, the rim is found", "[boundary]") {
+TEST_CASE("closed scans have no open boundary, and cut open, the rim is found", "[boundary]") {
   const ShapeKind kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusFlat, ShapeKind::TorusStanding,
                                   ShapeKind::TorusTilted, ShapeKind::DoubleTorus, ShapeKind::TrefoilTube,
                                   ShapeKind::Box, ShapeKind::BoxWithHole, ShapeKind::MonkeySaddle);
@@ -60,7 +60,7 @@ TEST_CASE("closed scans have no open boundary; cut open, the rim is found", "[bo
   CHECK(rim.max.z() < cut + kBoundaryRadiusFactor * s.h + 3.0 * sigma);
 }
 
-TEST_CASE("a hole the MLS surface cannot span is found; one it spans is not; lone points are not judged",
+TEST_CASE("a hole the MLS surface cannot span is found, one it spans is not, and lone points are not judged",
           "[boundary]") {
   const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);  // r = 10, h = 0.5
   auto holed = [&](double radius) {  // a hole around the north pole

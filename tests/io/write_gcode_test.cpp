@@ -56,7 +56,7 @@ TEST_CASE("templates expand placeholders and name an unknown one", "[gcode]") {
                     "unknown placeholder {bed_temp} in the G-code template; known: temperature, bed_temperature");
 }
 
-TEST_CASE("absolute E with G92 E0 per layer; the footer's filament is the sum of the moves", "[gcode]") {
+TEST_CASE("absolute E with G92 E0 per layer, and the footer's filament is the sum of the moves", "[gcode]") {
   GcodeSettings g;
   std::ostringstream out;
   const GcodeSummary s = write_gcode(out, two_squares(), g);

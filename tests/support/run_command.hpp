@@ -22,4 +22,9 @@ std::string slurp(const std::string& path);
 // Any program, by absolute path.
 CommandResult run_program(const std::string& program, const std::vector<std::string>& args);
 
+// run_mlslice, also counting the process's threads (/proc/PID/task) every 100 µs while it
+// runs: the most seen at once. A thread that lives less than the polling period can be
+// missed; every parallel stage of mlslice runs far longer.
+CommandResult run_mlslice_counting_threads(const std::vector<std::string>& args, std::size_t& max_threads);
+
 }  // namespace mlslice::test

@@ -112,7 +112,7 @@ TEST_CASE("islands and stripes tile the region, overlapping by the set overlap o
   }
 }
 
-TEST_CASE("stripes keep vectors short; islands are visited in a seeded order", "[toolpath][hatch]") {
+TEST_CASE("stripes keep vectors short, and islands are visited in a seeded order", "[toolpath][hatch]") {
   HatchSettings s;
   s.hatch_spacing = 0.1;
   s.pattern = HatchPattern::Stripes;
