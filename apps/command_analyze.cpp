@@ -46,6 +46,7 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
   j.field("average_spacing", in.average_spacing);
   j.field("persistence", persistence);
   j.field("components", a.components);
+  j.field("sample_parts", a.sample_parts);
   j.key("critical_points").begin_array();
   for (const CriticalPoint& e : ents) {
     j.begin_object();

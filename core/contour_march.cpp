@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <unordered_map>
 
 #include "core/uniform_grid_index.hpp"
 
@@ -54,6 +55,45 @@ double distance_to_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
 // (it would make a near-duplicate vertex).
 constexpr double kCloseMergeFraction = 0.5;
 
+// A march that comes back along its own track (within kRevisitCell h, heading the same way
+// to within 25°, after kRevisitTravel h of travel) is circling a loop it will never close
+// on (its start is off the loop): it ends as lost at once. A loop that closes comes back
+// through the cells of its first kRevisitTravel h: there it is given kDepartureSteps steps
+// to close before it is taken for lost. Measured on the corpus heat
+// sink (bench/corpus): a march on a plane just off a flat face ran 4 million points
+// (69 s) before max_points stopped it.
+constexpr double kRevisitCell = 0.25;
+constexpr double kRevisitTravel = 2.0;
+constexpr double kRevisitCos = 0.9;
+constexpr int kDepartureSteps = 16;
+
+enum class Revisit { None, Departure, Track };
+
+// The cells a march has passed through, each with where it first entered it.
+class TrackMemory {
+ public:
+  explicit TrackMemory(double cell) : inv_(1.0 / cell) {}
+  // Whether x (tangent t, after `travelled` mm) repeats a visit of its cell made min_gap mm
+  // or more before: a visit of the first min_gap mm (Departure) or a later one (Track).
+  Revisit revisits(const Eigen::Vector3d& x, const Eigen::Vector3d& t, double travelled, double min_gap) {
+    const auto key = [&](double v) { return static_cast<std::int64_t>(std::floor(v * inv_)) & 0x1fffff; };
+    const std::uint64_t k = (static_cast<std::uint64_t>(key(x.x())) << 42) |
+                            (static_cast<std::uint64_t>(key(x.y())) << 21) | static_cast<std::uint64_t>(key(x.z()));
+    const auto [it, inserted] = cells_.try_emplace(k, Visit{t, travelled});
+    if (inserted || travelled - it->second.travelled <= min_gap || it->second.tangent.dot(t) <= kRevisitCos)
+      return Revisit::None;
+    return it->second.travelled > min_gap ? Revisit::Track : Revisit::Departure;
+  }
+
+ private:
+  struct Visit {
+    Eigen::Vector3d tangent;
+    double travelled;
+  };
+  double inv_;
+  std::unordered_map<std::uint64_t, Visit> cells_;
+};
+
 }  // namespace
 
 double neck_limit(const SlicePlane& plane, const Eigen::Vector3d& x, double h, double otherwise) {
@@ -77,6 +117,8 @@ MarchResult march_one_way(const MlsSurface& surface, const SlicePlane& plane, co
   // itself: the loop's arriving branch passes close by.
   bool may_close = true;
   for (const Eigen::Vector3d& p : plane.saddles) may_close &= (p - start.x).norm() > 4.0 * plane.stop_radius;
+  TrackMemory track(kRevisitCell * h);
+  int departure_steps = 0;
   while (out.size() < o.max_points) {
     s = std::max(std::min(s, neck_limit(plane, x, h, s_max)), std::min(s_min, s));
     // Predictor along the tangent, corrector back onto plane ∩ surface.
@@ -140,6 +182,9 @@ MarchResult march_one_way(const MlsSurface& surface, const SlicePlane& plane, co
       if (to_start.norm() > kCloseMergeFraction * s_min) out.push_back(next.x);
       return {MarchEnd::Closed, -1};
     }
+    const Revisit again = track.revisits(next.x, t_next, travelled, kRevisitTravel * h);
+    if (again == Revisit::Track || (again == Revisit::Departure && ++departure_steps > kDepartureSteps))
+      return {MarchEnd::Lost, -1};
     out.push_back(next.x);
     x = next.x;
     t = t_next;

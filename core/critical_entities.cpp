@@ -10,24 +10,11 @@
 #include "core/integral_line.hpp"
 #include "core/parallel_for.hpp"
 #include "core/uniform_grid_index.hpp"
+#include "core/union_find.hpp"
 
 namespace mlslice {
 
 namespace {
-
-struct UnionFind {
-  std::vector<std::size_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t find(std::size_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  }
-  void join(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 // Points with at most one representative within `radius` (first come first kept).
 std::vector<std::size_t> dedupe(const std::vector<Eigen::Vector3d>& pts, double radius) {

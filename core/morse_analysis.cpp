@@ -3,6 +3,8 @@
 #include <chrono>
 #include <sstream>
 
+#include "core/sample_parts.hpp"
+
 namespace mlslice {
 
 namespace {
@@ -58,6 +60,15 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
     fail(s.str());
   }
   for (const auto& s : a.reeb.failures) fail("Reeb graph: " + s);
+  // Independent of the critical points: the samples' own parts (docs/morse-analysis.md).
+  a.sample_parts = count_sample_parts(surface, kSamplePartsRadius * surface.h());
+  a.timing.emplace_back("sample_parts", clock.lap());
+  if (static_cast<std::size_t>(a.components) != a.sample_parts) {
+    std::ostringstream s;
+    s << "the Reeb graph has " << a.components << " component(s) but the samples form " << a.sample_parts
+      << " separate part(s) (neighbours within " << kSamplePartsRadius << " h)";
+    fail(s.str());
+  }
   // A line that reaches no entity is a failure when the graph misses an arc because of it;
   // when the graph still has every arc Table 2 asks for (degenerate entities send lines
   // from both ends, so one line can be spare), it is reported as a warning.

@@ -25,12 +25,18 @@ struct MorseAnalysis {
   int euler_characteristic = 0;  // Σ euler of the entities
   int components = 0;            // of the Reeb graph
   int genus = 0;                 // (2C - χ) / 2
+  std::size_t sample_parts = 0;  // parts of the samples, neighbours within kSamplePartsRadius h
   // Failed checks: χ odd or genus negative, genus against the Reeb graph's cycle rank,
-  // node degrees (Table 2), ζ(z) against the arcs crossing z, line ends. Empty: all hold.
+  // node degrees (Table 2), ζ(z) against the arcs crossing z, line ends, the components
+// against the parts of the samples. Empty: all hold.
   std::vector<std::string> failures;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> timing;  // seconds per stage
 };
+
+// Samples closer than this many h are one part: beyond 2 h two sheets' samples do not
+// share a neighbourhood of the MLS kernel's main lobe, within it the surface may join them.
+constexpr double kSamplePartsRadius = 2.0;
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& options);
 

@@ -8,6 +8,13 @@
 
 namespace mlslice {
 
+namespace {
+constexpr double kFoldedBackCos = -0.5;  // normals more than 120° apart: folded back
+// ... and closer to this tangent plane than this fraction of the radius: the far side of a
+// tube or of a thick wall (a cut-open torus's inner wall) stays out, so its rim is found.
+constexpr double kFoldedThin = 0.2;
+}  // namespace
+
 OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& index, double radius, double max_gap,
                                 unsigned threads) {
   const std::size_t n = cloud.size();
@@ -41,9 +48,20 @@ OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& ind
       // a face meeting this one at an edge fill the directions beyond the edge instead of
       // collapsing onto the edge line. On a smooth surface the added term is of third
       // order in the distance.
+      //
+      // A neighbour whose normal is turned more than 120° from this one is on a face folded
+      // back over a knife edge (a blade tapering to an edge) or on the far face of a thin
+      // wall: its projection lands among this face's own samples, behind the edge, so it is
+      // mirrored through this sample to the side it continues on, when it lies within
+      // kFoldedThin x the radius of this tangent plane (the sheet is that thin here). (Measured on the corpus
+      // heat sink's blade, bench/corpus: 26 samples along its 0.3 mm edge were taken for an
+      // open boundary before.) Cost: a hole in one face of a wall thinner than the radius
+      // is not seen; the far face fills it.
       const Eigen::Vector3d q = cloud.points[j] - p;
-      const Eigen::Vector3d t = cloud.normals[j] - cloud.normals[j].dot(nu) * nu;
-      const Eigen::Vector3d d = q - q.dot(nu) * t;
+      const double facing = cloud.normals[j].dot(nu);
+      const Eigen::Vector3d t = cloud.normals[j] - facing * nu;
+      const bool folded = facing < kFoldedBackCos && std::abs(q.dot(nu)) < kFoldedThin * radius;
+      const Eigen::Vector3d d = folded ? Eigen::Vector3d(-(q - q.dot(nu) * nu)) : Eigen::Vector3d(q - q.dot(nu) * t);
       const double x = d.dot(u), y = d.dot(v);
       const double l1 = std::abs(x) + std::abs(y);
       if (l1 < 1e-12) continue;  // a duplicate point says nothing
