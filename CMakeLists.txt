@@ -29,7 +29,9 @@ add_subdirectory(io)
 add_subdirectory(toolpath)
 add_subdirectory(apps)
 
-if(MLSLICE_BUILD_BENCH)
+# bench/: the corpus tool always with the tests (a ctest runs four corpus parts), the
+# Poisson benchmark only with MLSLICE_BUILD_BENCH.
+if(MLSLICE_BUILD_BENCH OR MLSLICE_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
 

@@ -67,6 +67,7 @@ add_executable(mlslice_cli_tests
   apps/cli_bad_corpus_test.cpp
   apps/cli_batch_test.cpp
   apps/cli_commands_test.cpp
+  apps/cli_corpus_test.cpp
   apps/cli_gcode_test.cpp
   apps/cli_sls_test.cpp
   support/run_command.cpp
@@ -74,8 +75,9 @@ add_executable(mlslice_cli_tests
 target_link_libraries(mlslice_cli_tests PRIVATE mlslice_core mlslice_test_main)
 target_compile_definitions(mlslice_cli_tests PRIVATE MLSLICE_BINARY="$<TARGET_FILE:mlslice>"
                                                      MLSLICE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-                                                     MLSLICE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_dependencies(mlslice_cli_tests mlslice)
+                                                     MLSLICE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                     MLSLICE_CORPUS_TOOL="$<TARGET_FILE:mlslice_corpus>")
+add_dependencies(mlslice_cli_tests mlslice mlslice_corpus)
 catch_discover_tests(mlslice_cli_tests TEST_PREFIX "cli: " EXTRA_ARGS ${catch_warnings})
 
 # The layering rules of docs/architecture.md ("Layering rules"), checked on the sources.

@@ -1,0 +1,106 @@
+// Real parts (bench/corpus), a subset small enough for ctest: four CAD parts exported by
+// OpenSCAD (tests/data/corpus), sampled at 20k points by area with face normals, run
+// through `mlslice analyze` and `mlslice slice` as a user runs them, and compared with
+// the exact slices of their meshes (bench/corpus_tool.cpp). The whole corpus at 100k points
+// is bench/corpus.sh; docs/real-parts.md has its figures and the targets still missed,
+// which is why these checks are the ones that hold today, not the targets.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace mlslice::test;
+
+namespace {
+
+// The numbers of `"key": [a, b, ...]` in a JSON text.
+std::vector<int> int_list(const std::string& json, const std::string& key) {
+  std::vector<int> v;
+  const std::size_t at = json.find("\"" + key + "\": [");
+  if (at == std::string::npos) return v;
+  std::istringstream in(json.substr(json.find('[', at) + 1));
+  for (std::string item; std::getline(in, item, ',');) {
+    v.push_back(std::atoi(item.c_str()));
+    if (item.find(']') != std::string::npos) break;
+  }
+  return v;
+}
+
+// Each layer's (contours, status) in a slice report, in order.
+std::vector<std::pair<int, std::string>> layer_statuses(const std::string& report) {
+  std::vector<std::pair<int, std::string>> out;
+  for (std::size_t at = 0; (at = report.find("\"contours\": ", at)) != std::string::npos;) {
+    const int n = std::atoi(report.c_str() + at + 12);
+    const std::size_t s = report.find("\"status\": \"", at);
+    if (s == std::string::npos) break;
+    const std::size_t e = report.find('"', s + 11);
+    out.emplace_back(n, report.substr(s + 11, e - s - 11));
+    at = e;
+  }
+  return out;
+}
+
+struct Prepared {
+  std::string cloud, truth, slices, planes;
+};
+
+Prepared prepare(TempDir& d, const std::string& part) {
+  const std::string base = d.file(part);
+  const auto r = run_program(MLSLICE_CORPUS_TOOL, {"prepare", std::string(MLSLICE_TESTS_DIR) + "/data/corpus/" + part +
+                                                                      ".stl",
+                                                   base, "--points", "20000", "--seed", "1"});
+  REQUIRE(r.status == 0);
+  Prepared p{base + ".ply", slurp(base + ".truth.json"), base + ".slices.txt", ""};
+  const std::size_t at = p.truth.find("\"planes\": [");
+  REQUIRE(at != std::string::npos);
+  p.planes = p.truth.substr(at + 11, p.truth.find(']', at) - at - 11);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("real parts at 20k points: no layer certified ok with a wrong contour count", "[cli][corpus]") {
+  const std::string part = GENERATE(as<std::string>{}, "chamfers", "stairs", "lowpoly");
+  CAPTURE(part);
+  TempDir d;
+  const Prepared p = prepare(d, part);
+  const std::vector<int> truth = int_list(p.truth, "contours");
+  REQUIRE(truth.size() == 100);
+  const auto r = run_mlslice({"slice", p.cloud, "-o", d.file("l.cli"), "--planes", p.planes, "--report",
+                              d.file("r.json"), "--threads", "2", "--progress", "none"});
+  REQUIRE(r.status == 0);
+  const auto layers = layer_statuses(slurp(d.file("r.json")));
+  REQUIRE(layers.size() == truth.size());
+  std::size_t ok = 0;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    if (layers[k].second != "ok") continue;
+    ++ok;
+    CAPTURE(k, layers[k].first, truth[k]);
+    CHECK(layers[k].first == truth[k]);  // a certificate that holds must be right
+  }
+  CAPTURE(ok);
+  // Where the analysis is right, the layers are: the chamfered block (genus 1, every
+  // check holding at 20k and 100k points) has the exact count on every layer, 93 of them
+  // certified (docs/real-parts.md).
+  if (part == "chamfers") {
+    const auto a = run_mlslice({"analyze", p.cloud, "--json", d.file("a.json"), "--threads", "2"});
+    CHECK(a.status == 0);
+    CHECK(slurp(d.file("a.json")).find("\"genus\": 1,") != std::string::npos);
+    const auto c = run_program(MLSLICE_CORPUS_TOOL, {"compare", p.slices, d.file("l.cli")});
+    REQUIRE(c.status == 0);
+    CHECK(c.out.find("\"exact_layers\": 100,") != std::string::npos);
+    CHECK(ok >= 90);
+  }
+}
+
+TEST_CASE("real parts at 20k points: a blade tapering to a 0.3 mm edge is not an open boundary", "[cli][corpus]") {
+  TempDir d;
+  const Prepared p = prepare(d, "fins");
+  const auto r = run_mlslice({"info", p.cloud, "--threads", "2"});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("boundary    closed (0 samples") != std::string::npos);
+}
