@@ -34,6 +34,8 @@ std::string to_string(LayerStatus status) {
       return "recovered";
     case LayerStatus::Mismatch:
       return "mismatch";
+    case LayerStatus::Unverified:
+      return "unverified";
   }
   return "unknown";
 }
@@ -174,6 +176,14 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       // The caller slices just above the saddle instead.
       layer.status = LayerStatus::Mismatch;
       w << "; " << again.size() << " with seeds from every sample near the plane";
+    } else if (!analysis.failures.empty()) {
+      // The analysis failed its checks, so ζ(z) is not to be trusted: searching nearby
+      // planes for a count that matches it would only find a wrong count to certify, at
+      // four more marchings of every seed (measured on the corpus heat sink at 20k points:
+      // 1.2-1.8 s each, most of its 7 s a layer). The layer keeps what every sample seeded.
+      layer.status = LayerStatus::Mismatch;
+      w << "; " << again.size() << " with seeds from every sample near the plane (the analysis failed its "
+        << "checks: no nearby plane tried)";
     } else {
       // Last resort: a plane a little higher or lower (0.1 h, 0.25 h) that passes no
       // critical height, where marching closes (next to a sharp vertical edge the MLS zero
@@ -338,13 +348,21 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   return layer;
 }
 
+namespace {
+// A count that agrees with a ζ(z) from a failed analysis proves nothing.
+Layer uncertified_if_analysis_failed(Layer layer, const MorseAnalysis& analysis) {
+  if (!analysis.failures.empty() && layer.status != LayerStatus::Mismatch) layer.status = LayerStatus::Unverified;
+  return layer;
+}
+}  // namespace
+
 std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f,
                                 const std::vector<double>& heights, const SliceOptions& options) {
   std::vector<Layer> layers(heights.size());
   std::mutex progress_mutex;
   std::size_t done = 0;
   parallel_for(heights.size(), options.threads, [&](std::size_t k) {
-    layers[k] = slice_layer(surface, analysis, f, heights[k], options);
+    layers[k] = uncertified_if_analysis_failed(slice_layer(surface, analysis, f, heights[k], options), analysis);
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       options.progress(++done, heights.size());
