@@ -1,12 +1,12 @@
 #include "core/reeb_graph.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <limits>
 #include <numeric>
 #include <sstream>
 
 #include "core/parallel_for.hpp"
+#include "core/union_find.hpp"
 
 namespace mlslice {
 
@@ -263,16 +263,9 @@ ReebGraph build_reeb_graph(const MlsSurface& surface, const HeightFunction& f,
     }
   }
   // Connected components of the graph.
-  std::vector<int> parent(entities.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) {
-    return parent[static_cast<std::size_t>(x)] == x
-               ? x
-               : parent[static_cast<std::size_t>(x)] = find(parent[static_cast<std::size_t>(x)]);
-  };
-  for (const GraphArc& a : arcs) parent[static_cast<std::size_t>(find(a.upper))] = find(a.lower);
-  for (std::size_t i = 0; i < entities.size(); ++i)
-    graph.components += find(static_cast<int>(i)) == static_cast<int>(i);
+  UnionFind parts(entities.size());
+  for (const GraphArc& a : arcs) parts.join(static_cast<std::size_t>(a.upper), static_cast<std::size_t>(a.lower));
+  graph.components = parts.sets();
   std::sort(arcs.begin(), arcs.end(), [](const GraphArc& a, const GraphArc& b) {
     return a.upper != b.upper ? a.upper < b.upper : a.lower < b.lower;
   });

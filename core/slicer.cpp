@@ -291,6 +291,8 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       layer.warnings.push_back(w.str());
     }
   }
+  // A count that agrees with a ζ(z) from a failed analysis proves nothing.
+  if (!analysis.failures.empty() && layer.status != LayerStatus::Mismatch) layer.status = LayerStatus::Unverified;
   return layer;
 }
 
@@ -348,13 +350,6 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   return layer;
 }
 
-namespace {
-// A count that agrees with a ζ(z) from a failed analysis proves nothing.
-Layer uncertified_if_analysis_failed(Layer layer, const MorseAnalysis& analysis) {
-  if (!analysis.failures.empty() && layer.status != LayerStatus::Mismatch) layer.status = LayerStatus::Unverified;
-  return layer;
-}
-}  // namespace
 
 std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f,
                                 const std::vector<double>& heights, const SliceOptions& options) {
@@ -362,7 +357,7 @@ std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& 
   std::mutex progress_mutex;
   std::size_t done = 0;
   parallel_for(heights.size(), options.threads, [&](std::size_t k) {
-    layers[k] = uncertified_if_analysis_failed(slice_layer(surface, analysis, f, heights[k], options), analysis);
+    layers[k] = slice_layer(surface, analysis, f, heights[k], options);
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       options.progress(++done, heights.size());
