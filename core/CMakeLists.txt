@@ -4,6 +4,8 @@ add_library(mlslice_core
   analytic_mesh.cpp
   analytic_shape.cpp
   bias_correction.cpp
+  combinatorial_surface.cpp
+  combinatorial_topology.cpp
   contour_march.cpp
   critical_entities.cpp
   critical_points.cpp

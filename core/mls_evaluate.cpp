@@ -110,6 +110,7 @@ MlsLocal<T> evaluate_mls(const Vec3<T>& x, const std::vector<std::uint32_t>& nei
   out.weight_sum = wsum;
   out.centroid = weighted_q / wsum;
   const T mu = m.norm();
+  out.normal_sum = mu;
   // |m| can vanish only where neighbouring normals cancel; compare with the weight mass.
   if (!(mu > T(1e-12) * wsum)) {
     out.status = MlsStatus::NoNormal;

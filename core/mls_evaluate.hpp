@@ -32,6 +32,7 @@ struct MlsLocal {
   Vec3 n = Vec3::Zero();         // n(x), Eq. (3)
   Vec3 centroid = Vec3::Zero();  // Σ θ_i q_i / Σ θ_i
   T weight_sum = 0;              // Σ θ_i
+  T normal_sum = 0;              // |Σ θ_i v_i|: weight_sum where all normals agree, ~0 where they cancel
   int neighbours = 0;            // samples with θ_i > 0
 };
 

@@ -25,6 +25,7 @@ class MlsSurface {
   const MlsKernel& kernel() const { return kernel_; }
   double h() const { return kernel_.h; }
   const PointCloud& cloud() const { return cloud_; }
+  const SpatialIndex& index() const { return index_; }
 
  private:
   const PointCloud& cloud_;

@@ -1,0 +1,143 @@
+// The combinatorial surface and its topology: exact χ, genus and level-set loops on
+// meshes whose answer is known, and on the surfaces built from sampled analytic shapes.
+#include <catch2/catch.hpp>
+
+#include "core/analytic_mesh.hpp"
+#include "core/combinatorial_topology.hpp"
+#include "core/morse_analysis.hpp"
+#include "support/exact_slices.hpp"
+#include "support/fixtures.hpp"
+
+using namespace mlslice;
+
+namespace {
+
+CombinatorialSurface from_mesh(const TriangleMesh& mesh, double cell) {
+  CombinatorialSurface s;
+  s.cell = cell;
+  s.h = 0.01;  // nothing in these meshes is negligible
+  s.vertices = mesh.vertices;
+  for (const auto& f : mesh.faces)
+    s.triangles.push_back({static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[1]),
+                           static_cast<std::uint32_t>(f[2])});
+  return s;
+}
+
+// An octahedron with vertices at z = -1, 0 (four) and +1.
+CombinatorialSurface octahedron() {
+  CombinatorialSurface s;
+  s.cell = 1.0;
+  s.h = 0.01;
+  s.vertices = {{0, 0, -1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}};
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    const std::uint32_t a = 1 + k, b = 1 + (k + 1) % 4;
+    s.triangles.push_back({0, b, a});
+    s.triangles.push_back({5, a, b});
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("combinatorial topology: an octahedron is one sphere, its level sets one loop, ties above", "[combinatorial]") {
+  const CombinatorialSurface s = octahedron();
+  const SurfaceEdges e = surface_edges(s);
+  const SurfaceTopology t = surface_topology(s, e);
+  CHECK(e.edges.size() == 12);
+  CHECK(t.boundary_edges == 0);
+  CHECK(t.nonmanifold_edges == 0);
+  REQUIRE(t.components.size() == 1);
+  CHECK(t.euler == 2);
+  CHECK(t.genus == 0);
+  const LevelSetIndex levels(s, e, t, HeightFunction{});
+  CHECK(levels.loops(-1.5).empty());
+  CHECK(levels.loops(1.5).empty());
+  for (double z : {-0.5, 0.0, 0.5}) {
+    CAPTURE(z);
+    const std::vector<LevelLoop> loops = levels.loops(z);
+    REQUIRE(loops.size() == 1);
+    CHECK(loops[0].points.size() == 4);
+    for (const Eigen::Vector3d& p : loops[0].points) CHECK(p.z() == Approx(z));
+  }
+  // At z = 0 the four equator vertices count as above: the loop runs on the lower edges,
+  // at the equator itself, a square of side √2.
+  CHECK(levels.loops(0.0)[0].length == Approx(4.0 * std::sqrt(2.0)));
+  // At the top vertex's own height it counts as above too: the plane cuts nothing above it.
+  CHECK(levels.loops(1.0).size() == 1);
+}
+
+TEST_CASE("combinatorial topology: meshes of the analytic shapes have their genus and exact level sets", "[combinatorial]") {
+  const ShapeKind kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusFlat, ShapeKind::Box, ShapeKind::BoxWithHole);
+  CAPTURE(shape_name(kind));
+  const TriangleMesh mesh = mesh_shape(kind, 64);
+  const CombinatorialSurface s = from_mesh(mesh, 1.0);
+  const SurfaceEdges e = surface_edges(s);
+  const SurfaceTopology t = surface_topology(s, e);
+  CHECK(t.boundary_edges == 0);
+  CHECK(t.counted == 1);
+  CHECK(t.genus == make_shape(kind)->genus());
+  CHECK(t.euler == 2 - 2 * t.genus);
+  const LevelSetIndex levels(s, e, t, HeightFunction{});
+  const BoundingBox b = make_shape(kind)->bounds();
+  for (double z = b.min.z() + 0.05; z < b.max.z(); z += 0.37) {
+    CAPTURE(z);
+    CHECK(static_cast<int>(levels.loops(z).size()) == test::exact_contours(kind, z));
+  }
+}
+
+TEST_CASE("combinatorial surface of sampled shapes: closed, their genus, near the surface, ζ exact", "[combinatorial]") {
+  const auto kind = GENERATE(from_range(all_shape_kinds()));
+  CAPTURE(shape_name(kind));
+  const auto s = test::sampled_surface(kind, 20000);
+  const auto c = analyse_combinatorial(*s.surface, HeightFunction{}, CombinatorialOptions{});
+  REQUIRE(c->surface.status == CombinatorialStatus::Ok);
+  CHECK(c->topology.boundary_edges == 0);
+  CHECK(c->topology.nonmanifold_edges == 0);
+  CHECK(c->topology.counted == 1);
+  CHECK(c->topology.genus == s.shape->genus());
+  // The vertices lie within a grid cell of the sampled surface; on the boxes within h more,
+  // because the MLS zero set itself rounds their sharp edges over about h (measured in
+  // "boxes: the sharp edges are rounded over about h").
+  double worst = 0.0;
+  for (const Eigen::Vector3d& v : c->surface.vertices) worst = std::max(worst, s.shape->distance(v));
+  const bool sharp = kind == ShapeKind::Box || kind == ShapeKind::BoxWithHole;
+  CHECK(worst < (sharp ? s.h + c->surface.cell : c->surface.cell));
+  if (test::exact_contours(kind, 0.0) < 0) return;  // no closed form (tilted torus, monkey saddle)
+  // ζ(z) of the combinatorial surface against the exact slice, away from the critical
+  // heights: within 0.3 mm of them the MLS surface and the shape may differ by O(h²); on
+  // the boxes within h + a cell of their flat faces, where the MLS zero set rounds the
+  // edges over about h and the grid's vertices lie a fraction of a cell off it (the
+  // slicer calls such layers near_event, core/slicer.hpp).
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  const BoundingBox b = s.shape->bounds();
+  const double band = sharp ? s.h + c->surface.cell : 0.3;
+  for (double z = b.min.z() + 0.05; z < b.max.z(); z += 0.37) {
+    bool near_critical = false;
+    for (const CriticalPoint& e : a.entities.entities) near_critical |= std::abs(e.height - z) < band;
+    if (near_critical) continue;
+    CAPTURE(z);
+    CHECK(static_cast<int>(c->levels->loops(z).size()) == test::exact_contours(kind, z));
+  }
+}
+
+TEST_CASE("combinatorial surface: two shapes in one cloud are two components",
+          "[combinatorial]") {
+  // Two spheres 2 mm apart (radius 10, centres 22 mm apart): two components of genus 0.
+  const auto sphere = make_shape(ShapeKind::Sphere);
+  Random rng(11);
+  PointCloud cloud = sample_shape(*sphere, 10000, 0.0, rng);
+  PointCloud other = sample_shape(*sphere, 10000, 0.0, rng);
+  for (std::size_t i = 0; i < other.size(); ++i) {
+    cloud.points.push_back(other.points[i] + Eigen::Vector3d(22, 0, 0));
+    cloud.normals.push_back(other.normals[i]);
+  }
+  const double h = 2.0 * 0.84 * std::sqrt(sphere->area() / 10000.0);
+  UniformGridIndex index(cloud.points, 3.0 * h);
+  MlsSurface surface(cloud, index, h);
+  const auto c = analyse_combinatorial(surface, HeightFunction{}, CombinatorialOptions{});
+  CHECK(c->topology.boundary_edges == 0);
+  CHECK(c->topology.counted == 2);
+  CHECK(c->topology.genus == 0);
+  CHECK(c->levels->loops(0.0).size() == 2);
+  CHECK(c->levels->loops(0.0)[0].component != c->levels->loops(0.0)[1].component);
+}
