@@ -97,6 +97,46 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
   j.end_object();
   j.field("euler_characteristic", a.euler_characteristic);
   j.field("genus", a.genus);
+  j.field("noise_sigma", a.noise_sigma);
+  j.field("samples_within_h", a.samples_within_h);
+  j.field("noise_wander_h", a.noise_wander);
+  if (a.combinatorial) {
+    const CombinatorialAnalysis& c = *a.combinatorial;
+    j.key("combinatorial").begin_object();
+    j.field("used", a.zeta_source == ZetaSource::CombinatorialSurface);
+    j.field("cell_mm", c.surface.cell);
+    j.field("cubes", c.surface.cubes);
+    j.field("vertices", c.surface.vertices.size());
+    j.field("triangles", c.surface.triangles.size());
+    j.field("boundary_edges", c.topology.boundary_edges);
+    j.field("nonmanifold_edges", c.topology.nonmanifold_edges);
+    if (c.topology.boundary_edges > 0) {
+      j.key("boundary_at").begin_array();
+      for (int q = 0; q < 3; ++q) j.value(c.topology.boundary_at(q));
+      j.end_array();
+    }
+    j.key("component_boxes").begin_array();
+    for (const SurfaceComponent& k : c.topology.components) {
+      j.begin_array();
+      for (int q = 0; q < 3; ++q) j.value(k.min(q));
+      for (int q = 0; q < 3; ++q) j.value(k.max(q));
+      j.end_array();
+    }
+    j.end_array();
+    j.key("component_genus").begin_array();
+    for (const SurfaceComponent& k : c.topology.components) j.value(k.genus);
+    j.end_array();
+    j.key("component_negligible").begin_array();
+    for (const SurfaceComponent& k : c.topology.components) j.value(k.negligible);
+    j.end_array();
+    j.field("components", c.topology.counted);
+    j.field("euler_characteristic", c.topology.euler);
+    j.field("genus", c.topology.genus);
+    j.key("component_areas_mm2").begin_array();
+    for (const SurfaceComponent& k : c.topology.components) j.value(k.area);
+    j.end_array();
+    j.end_object();
+  }
   j.key("candidates").begin_object();
   j.field("samples", a.candidates.samples);
   j.field("prefiltered", a.candidates.prefiltered);
@@ -156,7 +196,9 @@ int run_analyze(const Args& args) {
   if (!parse_command(args, "mlslice analyze INPUT --json OUT.json [--ply ARCS.ply] [--direction x,y,z]",
                      "Finds the critical points of the height function on the MLS surface (Lagrange system,\n"
                      "bordered Hessian), its degenerate regions, the Morse-Smale complex and the enhanced\n"
-                     "Reeb graph, and checks them (Euler identity, node degrees, contour counts).\n"
+                     "Reeb graph, and checks them (Euler identity, node degrees, contour counts). Where\n"
+                     "they fail (flat faces, creases, facets), genus, components and the contour counts\n"
+                     "come from a combinatorial surface of the same MLS function, exact by construction.\n"
                      "Exit status 3 if a check fails.",
                      options, positional, vm))
     return 0;
@@ -180,7 +222,10 @@ int run_analyze(const Args& args) {
   std::cout << file << ": " << a.entities.entities.size() << " critical entities (" << counts[0] << " max, "
             << counts[1] << " top saddle, " << counts[2] << " bottom saddle, " << counts[3]
             << " min), χ = " << a.euler_characteristic << ", genus " << a.genus << ", " << a.reeb.arcs.size()
-            << " Reeb arcs, " << a.entities.cancelled.size() << " cancelled\n";
+            << " Reeb arcs, " << a.entities.cancelled.size() << " cancelled";
+  if (a.zeta_source == ZetaSource::CombinatorialSurface)
+    std::cout << "; topology from the combinatorial surface (" << a.components << " component(s))";
+  std::cout << "\n";
   for (const auto& w : a.warnings) std::cerr << "warning: " << w << "\n";
   if (!a.failures.empty()) {
     for (const auto& f : a.failures) std::cerr << "check failed: " << f << "\n";

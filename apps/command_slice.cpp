@@ -368,16 +368,22 @@ int run_slice(const Args& args) {
     so.threads = threads;
     const std::vector<Layer> layers = slice_layers(*in.surface, a, HeightFunction{}, heights, so);
     timing.emplace_back("slice", t.lap());
-    std::size_t mismatches = 0, vertices = 0, contours = 0;
+    std::size_t mismatches = 0, uncovered = 0, vertices = 0, contours = 0;
     for (const Layer& l : layers) {
       mismatches += l.status == LayerStatus::Mismatch;
+      uncovered += l.status == LayerStatus::Uncovered;
       vertices += l.vertices;
       contours += l.contours.size();
-      if (l.status == LayerStatus::Mismatch)
+      if (l.status == LayerStatus::Mismatch || l.status == LayerStatus::Uncovered)
         for (const auto& w : l.warnings) warn(w);
     }
     if (strict && mismatches > 0) {
       err << "error: " << file << ": " << mismatches << " layer(s) differ from ζ(z) (--strict), no layer file written\n";
+      return 3;
+    }
+    if (strict && uncovered > 0) {
+      err << "error: " << file << ": " << uncovered
+          << " layer(s) leave out samples near them, a feature lost (--strict), no layer file written\n";
       return 3;
     }
     CliOptions co;

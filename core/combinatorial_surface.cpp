@@ -41,7 +41,7 @@ constexpr double kSignBandFactor = 0.5;
 // |Σ θ_i v_i| / Σ θ_i at least this: in a hole narrower than the kernel the wall's normals
 // point every way and cancel, the centroid lies on the hole's axis and neither has a
 // meaningful sign (measured on the corpus plate's 5 mm holes at h = 1.26 mm: 21 closed
-// bubbles without this test). There the nearest sample's tangent plane tells the side.
+// bubbles without this test). There the nearest samples' tangent planes tell the side.
 constexpr double kAgreementFloor = 0.5;
 // The least magnitude of a corner's value (relative to h) where g's sign overrides the
 // centroid-plane distance: a smaller one puts vertices onto the corner itself and leaves
@@ -68,17 +68,22 @@ struct Grid {
   }
 };
 
-// The side of the nearest sample's tangent plane (its distance, signed).
-double nearest_plane_side(const PointCloud& cloud, const std::vector<std::uint32_t>& near, const Eigen::Vector3d& x) {
-  double best = std::numeric_limits<double>::infinity(), side = 0.0;
-  for (std::uint32_t i : near) {
-    const double s = (x - cloud.points[i]).squaredNorm();
-    if (s < best) {
-      best = s;
-      side = cloud.normals[i].dot(x - cloud.points[i]);
-    }
-  }
-  return side;
+// The mean signed distance to the tangent planes of the kNearestPlanes nearest samples.
+// One nearest sample is not enough: under a part's bottom face, next to a convex edge,
+// the nearest sample may be on the side face, whose plane the point lies behind
+// (measured: a spurious sheet 1.6 mm under the corpus's 16-part file, reaching the grid's
+// edge); the bottom face's samples, as near, outvote it by their distance.
+constexpr std::size_t kNearestPlanes = 8;
+double nearest_planes_side(const PointCloud& cloud, std::vector<std::uint32_t>& near, const Eigen::Vector3d& x) {
+  const std::size_t k = std::min(kNearestPlanes, near.size());
+  if (k == 0) return 0.0;
+  auto closer = [&](std::uint32_t a, std::uint32_t b) {
+    return (x - cloud.points[a]).squaredNorm() < (x - cloud.points[b]).squaredNorm();
+  };
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end(), closer);
+  double side = 0.0;
+  for (std::size_t i = 0; i < k; ++i) side += cloud.normals[near[i]].dot(x - cloud.points[near[i]]);
+  return side / static_cast<double>(k);
 }
 
 // The MLS function at a corner, as a signed value (negative inside); see the header.
@@ -92,7 +97,7 @@ double corner_value(const MlsSurface& surface, const Eigen::Vector3d& x) {
   for (double reach = 2.0; near.empty() && reach <= 64.0; reach *= 2.0)
     surface.index().radius_search(x, reach * surface.kernel().cutoff(), near);
   const MlsSample e = evaluate_mls<double>(x, near, cloud.points, cloud.normals, surface.kernel(), MlsOrder::Value);
-  double value = nearest_plane_side(cloud, near, x);
+  double value = 0.0;
   if (e.status == MlsStatus::Ok && e.weight_sum > 0 && e.normal_sum >= kAgreementFloor * e.weight_sum) {
     const double d = (x - e.centroid).dot(e.n);
     value = d;
@@ -105,6 +110,8 @@ double corner_value(const MlsSurface& surface, const Eigen::Vector3d& x) {
     // kValueFloor h so that no vertex collapses onto a corner.
     if (std::abs(d) < kSignBandFactor * h && (e.g < 0) != (d < 0))
       value = std::copysign(std::max(std::abs(d), kValueFloor * h), e.g);
+  } else {
+    value = nearest_planes_side(cloud, near, x);
   }
   return value == 0.0 ? h : value;  // exactly zero counts as outside
 }

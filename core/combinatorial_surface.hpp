@@ -16,8 +16,9 @@
 // The sign used at a corner x: inside (negative) where g(x) < 0, taken only within half
 // an h of the weighted-centroid plane, where g has the sign of the distance to the
 // surface; farther out, the sign of that distance n(x)·(x − c(x)) itself (g changes sign
-// again on the false sheet at about h, mls_evaluate.hpp). A corner with no sample in
-// reach or with cancelling normals counts as outside.
+// again on the false sheet at about h, mls_evaluate.hpp). Where the normals in reach
+// cancel (a hole narrower than the kernel) or no sample is in reach, the mean signed
+// distance to the nearest samples' tangent planes.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>

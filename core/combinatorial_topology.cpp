@@ -72,7 +72,8 @@ SurfaceTopology surface_topology(const CombinatorialSurface& surface, const Surf
   }
   for (std::size_t e = 0; e < edges.edges.size(); ++e) {
     ++parts[part_of[edges.edges[e].first]].edges;
-    out.boundary_edges += edges.uses[e] == 1;
+    if (edges.uses[e] == 1 && out.boundary_edges++ == 0)
+      out.boundary_at = 0.5 * (surface.vertices[edges.edges[e].first] + surface.vertices[edges.edges[e].second]);
     out.nonmanifold_edges += edges.uses[e] > 2;
   }
   std::vector<std::uint32_t> order(parts.size());

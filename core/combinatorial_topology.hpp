@@ -53,6 +53,7 @@ constexpr std::size_t kSupportProbes = 64;
 struct SurfaceTopology {
   std::vector<SurfaceComponent> components;  // largest area first
   std::size_t boundary_edges = 0;            // edges of one triangle (0: closed)
+  Eigen::Vector3d boundary_at{0, 0, 0};      // the midpoint of one of them (where to look)
   std::size_t nonmanifold_edges = 0;         // edges of three or more triangles (0 by construction)
   int euler = 0;                                  // over the components that count (not negligible)
   int genus = 0;                                  // summed over them

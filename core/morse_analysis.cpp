@@ -1,8 +1,10 @@
 #include "core/morse_analysis.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
+#include "core/noise_estimate.hpp"
 #include "core/sample_parts.hpp"
 
 namespace mlslice {
@@ -20,26 +22,10 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point t_ = std::chrono::steady_clock::now();
 };
-}  // namespace
 
-MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
-  MorseAnalysis a;
-  Stopwatch clock;
-  CandidateOptions co = o.candidates;
-  co.threads = o.threads;
-  const std::vector<RefinedPoint> refined = find_critical_candidates(surface, o.f, co, a.candidates);
-  clock.lap();
-  a.timing.emplace_back("candidates", a.candidates.seconds_candidates);
-  a.timing.emplace_back("refine", a.candidates.seconds_refine);
-  EntityOptions eo = o.entities;
-  eo.threads = o.threads;
-  a.entities = build_critical_entities(surface, o.f, refined, eo);
-  a.timing.emplace_back("entities", clock.lap());
-  a.morse_smale = build_morse_smale(surface, o.f, a.entities.entities, o.threads);
-  a.timing.emplace_back("integral_lines", clock.lap());
-  a.reeb = build_reeb_graph(surface, o.f, a.entities.entities, a.morse_smale, o.threads);
-  a.timing.emplace_back("reeb", clock.lap());
-
+// The paper's checks on its critical points and Reeb graph (Euler identity, cycle rank,
+// Table 2's degrees, ζ against the arcs, both extrema); failures go to a.failures.
+void check_critical_points(MorseAnalysis& a) {
   const auto& ents = a.entities.entities;
   for (const CriticalPoint& e : ents) a.euler_characteristic += e.euler;
   a.components = static_cast<int>(a.reeb.components);
@@ -60,15 +46,6 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
     fail(s.str());
   }
   for (const auto& s : a.reeb.failures) fail("Reeb graph: " + s);
-  // Independent of the critical points: the samples' own parts (docs/morse-analysis.md).
-  a.sample_parts = count_sample_parts(surface, kSamplePartsRadius * surface.h());
-  a.timing.emplace_back("sample_parts", clock.lap());
-  if (static_cast<std::size_t>(a.components) != a.sample_parts) {
-    std::ostringstream s;
-    s << "the Reeb graph has " << a.components << " component(s) but the samples form " << a.sample_parts
-      << " separate part(s) (neighbours within " << kSamplePartsRadius << " h)";
-    fail(s.str());
-  }
   // A line that reaches no entity is a failure when the graph misses an arc because of it;
   // when the graph still has every arc Table 2 asks for (degenerate entities send lines
   // from both ends, so one line can be spare), it is reported as a warning.
@@ -99,6 +76,115 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
   if (!has_max || !has_min)
     fail(std::string("no ") + (!has_max ? "maximum" : "minimum") +
          " was found: a closed surface has both (its critical points were lost or cancelled)");
+}
+
+// Genus, components, the source of ζ and the final verdict. When the critical points pass
+// every check they stay the analysis's, and the combinatorial surface must agree with
+// them. When they fail and the combinatorial surface is closed, its topology is the
+// analysis's (exact by construction: docs/morse-analysis.md) and the critical-point
+// failures become warnings: on flat faces, creases and facets the smooth system has no
+// isolated solutions and they fail on parts whose topology is right (measured: every
+// corpus part with flat faces). Without a closed combinatorial surface the paper's
+// verdict stands.
+void settle_topology(MorseAnalysis& a) {
+  const CombinatorialAnalysis* c = a.combinatorial.get();
+  const bool closed = c && c->surface.status == CombinatorialStatus::Ok && c->topology.boundary_edges == 0;
+  if (closed) {
+    const SurfaceTopology& t = c->topology;
+    std::vector<std::string> own;  // the combinatorial surface's own failures
+    for (const SurfaceComponent& k : t.components)
+      if (!k.negligible && (k.euler > 2 || k.euler % 2 != 0)) {
+        std::ostringstream s;
+        s << "a component of the combinatorial surface has χ = " << k.euler << " (a closed surface has an even χ <= 2)";
+        own.push_back(s.str());
+      }
+    if (a.failures.empty() && (t.genus != a.genus || static_cast<int>(t.counted) != a.components)) {
+      std::ostringstream s;
+      s << "the critical points give genus " << a.genus << " and " << a.components
+        << " component(s), the combinatorial surface genus " << t.genus << " and " << t.counted;
+      own.push_back(s.str());
+    } else if (!a.failures.empty() && own.empty()) {
+      for (const std::string& f : a.failures) a.warnings.push_back("critical points: " + f);
+      a.failures.clear();
+      a.zeta_source = ZetaSource::CombinatorialSurface;
+      a.euler_characteristic = t.euler;
+      a.components = static_cast<int>(t.counted);
+      a.genus = t.genus;
+    }
+    a.failures.insert(a.failures.end(), own.begin(), own.end());
+  } else if (c) {
+    std::ostringstream s;
+    if (c->surface.status == CombinatorialStatus::TooLarge)
+      s << "the combinatorial surface needs more grid cells than allowed (cell " << c->surface.cell << " mm)";
+    else
+      s << "the combinatorial surface is not closed (" << c->topology.boundary_edges << " boundary edges)";
+    a.failures.push_back(s.str());
+  }
+  // Independent of both: the samples' own parts (docs/morse-analysis.md).
+  if (static_cast<std::size_t>(a.components) != a.sample_parts) {
+    std::ostringstream s;
+    s << (closed ? "the combinatorial surface" : "the Reeb graph") << " has " << a.components
+      << " component(s) but the samples form " << a.sample_parts << " separate part(s) (neighbours within "
+      << kSamplePartsRadius << " h)";
+    a.failures.push_back(s.str());
+  }
+}
+
+// The MLS surface keeps a part's topology only where it averages the noise away: g at a
+// point weighs the samples within about h, so its zero set wanders by about σ / √k for k
+// samples within h. Where that is a sizeable fraction of h, g's zero set grows handles
+// and pockets through the noise, and both the critical points and the combinatorial
+// surface faithfully count them.
+void check_noise(const MlsSurface& surface, MorseAnalysis& a, unsigned threads) {
+  a.noise_sigma = estimate_noise(surface, kNoiseProbes, threads).sigma;
+  const PointCloud& cloud = surface.cloud();
+  const std::size_t probes = std::min<std::size_t>(kNoiseDensityProbes, cloud.size());
+  std::vector<std::uint32_t> near;
+  double within = 0.0;
+  for (std::size_t i = 0; i < probes; ++i) {
+    surface.index().radius_search(cloud.points[i * cloud.size() / probes], surface.h(), near);
+    within += static_cast<double>(near.size());
+  }
+  a.samples_within_h = probes > 0 ? within / static_cast<double>(probes) : 0.0;
+  a.noise_wander = a.samples_within_h > 0 ? a.noise_sigma / (surface.h() * std::sqrt(a.samples_within_h)) : 0.0;
+  if (!(a.noise_wander > kMaxNoiseWander)) return;
+  std::ostringstream s;
+  s << "the samples' noise (σ = " << a.noise_sigma << " mm, " << a.samples_within_h
+    << " samples within h) moves the MLS surface by " << a.noise_wander << " h, above " << kMaxNoiseWander
+    << " h: it has spurious handles and pockets at this h (raise --mls-h)";
+  a.failures.push_back(s.str());
+}
+
+}  // namespace
+
+MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
+  MorseAnalysis a;
+  Stopwatch clock;
+  CombinatorialOptions cmb = o.combinatorial;
+  cmb.threads = o.threads;
+  a.combinatorial = analyse_combinatorial(surface, o.f, cmb);
+  a.timing.emplace_back("combinatorial", clock.lap());
+  CandidateOptions co = o.candidates;
+  co.threads = o.threads;
+  const std::vector<RefinedPoint> refined = find_critical_candidates(surface, o.f, co, a.candidates);
+  clock.lap();
+  a.timing.emplace_back("candidates", a.candidates.seconds_candidates);
+  a.timing.emplace_back("refine", a.candidates.seconds_refine);
+  EntityOptions eo = o.entities;
+  eo.threads = o.threads;
+  a.entities = build_critical_entities(surface, o.f, refined, eo);
+  a.timing.emplace_back("entities", clock.lap());
+  a.morse_smale = build_morse_smale(surface, o.f, a.entities.entities, o.threads);
+  a.timing.emplace_back("integral_lines", clock.lap());
+  a.reeb = build_reeb_graph(surface, o.f, a.entities.entities, a.morse_smale, o.threads);
+  a.timing.emplace_back("reeb", clock.lap());
+
+  check_critical_points(a);
+  a.sample_parts = count_sample_parts(surface, kSamplePartsRadius * surface.h());
+  a.timing.emplace_back("sample_parts", clock.lap());
+  settle_topology(a);
+  check_noise(surface, a, o.threads);
+  a.timing.emplace_back("noise_check", clock.lap());
   a.warnings.insert(a.warnings.begin(), a.entities.warnings.begin(), a.entities.warnings.end());
   return a;
 }

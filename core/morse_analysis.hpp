@@ -1,11 +1,15 @@
 #pragma once
 // The whole Morse analysis of the height function on an MLS surface: candidates and
 // refinement, degenerate regions and noise clusters, integral lines, Morse-Smale complex,
-// enhanced Reeb graph, with the consistency checks run on every analysis.
+// enhanced Reeb graph, with the consistency checks run on every analysis; and the
+// combinatorial surface of the same function (core/combinatorial_topology.hpp), whose
+// topology and level sets stand in where the critical points fail their checks (flat
+// faces, creases, facets: docs/morse-analysis.md).
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/combinatorial_topology.hpp"
 #include "core/reeb_graph.hpp"
 
 namespace mlslice {
@@ -14,8 +18,16 @@ struct MorseOptions {
   HeightFunction f;
   CandidateOptions candidates;
   EntityOptions entities;
+  CombinatorialOptions combinatorial;
   unsigned threads = 0;
 };
+
+// Where a layer's ζ(z) comes from. The critical points when every one of the paper's
+// checks holds on them: then their heights are Newton-exact and ζ is right up to a plane
+// through a saddle (paper Figure 5), as the analytic tests measure. Otherwise the
+// combinatorial surface, whose count is right by construction away from critical heights
+// (within about a grid cell of one it may be off by the event: docs/morse-analysis.md).
+enum class ZetaSource { CriticalPoints, CombinatorialSurface };
 
 struct MorseAnalysis {
   CandidateReport candidates;
@@ -26,17 +38,32 @@ struct MorseAnalysis {
   int components = 0;            // of the Reeb graph
   int genus = 0;                 // (2C - χ) / 2
   std::size_t sample_parts = 0;  // parts of the samples, neighbours within kSamplePartsRadius h
+  double noise_sigma = 0.0;       // the samples' spread about the surface (core/noise_estimate.hpp), mm
+  double samples_within_h = 0.0;  // mean samples within h of a sample
+  double noise_wander = 0.0;      // σ / (h √samples_within_h): kMaxNoiseWander
   // Failed checks: χ odd or genus negative, genus against the Reeb graph's cycle rank,
   // node degrees (Table 2), ζ(z) against the arcs crossing z, line ends, the components
 // against the parts of the samples. Empty: all hold.
   std::vector<std::string> failures;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> timing;  // seconds per stage
+  // The combinatorial surface: genus, components and ζ(z) by construction.
+  std::shared_ptr<const CombinatorialAnalysis> combinatorial;
+  ZetaSource zeta_source = ZetaSource::CriticalPoints;
 };
 
 // Samples closer than this many h are one part: beyond 2 h two sheets' samples do not
 // share a neighbourhood of the MLS kernel's main lobe, within it the surface may join them.
 constexpr double kSamplePartsRadius = 2.0;
+
+// The largest wander σ / (h √k) of the MLS zero set (σ the samples' noise, k the samples
+// within h) at which the analysis trusts its topology. Measured (the accuracy test's
+// fixtures, whose topology holds: sphere, tori, double torus at 20k points, trefoil at
+// 90k, noise 0-1 % of the size): 0.05 h at most; the noisy torus of the CLI test at
+// h = 0.8 mm (5000 points, σ 0.4 mm, 4.8 samples within h) 0.19 h, and its combinatorial
+// surface has genus 27 (true: 1). The threshold sits between, a factor 2 from each.
+constexpr double kMaxNoiseWander = 0.1;
+constexpr std::size_t kNoiseDensityProbes = 200;
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& options);
 

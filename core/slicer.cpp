@@ -10,6 +10,7 @@
 #include "core/polygon_crossing.hpp"
 #include "core/saddle_contours.hpp"
 #include "core/signed_area.hpp"
+#include "core/uniform_grid_index.hpp"
 
 namespace mlslice {
 
@@ -36,11 +37,142 @@ std::string to_string(LayerStatus status) {
       return "mismatch";
     case LayerStatus::Unverified:
       return "unverified";
+    case LayerStatus::NearEvent:
+      return "near_event";
+    case LayerStatus::Uncovered:
+      return "uncovered";
   }
   return "unknown";
 }
 
 namespace {
+
+// Dense recovery seeds along a loop: a quarter h apart, finer than the 0.5 h within which
+// march_from_seeds takes a seed as already marched.
+constexpr double kLoopSeedStep = 0.25;
+// A marched contour and a loop are the same where they come within this many h: the loop
+// lies within a grid cell (0.75 h) of the zero set, the contour on it.
+constexpr double kLoopMatchFactor = 1.0;
+
+// The sample-coverage check (uncovered_samples): samples within 0.25 h of the plane, on
+// faces more than ~45° from parallel to it (|n·d| < 0.7, as for recovery seeds), must lie
+// within the kernel's reach (3 h) of a contour: a sample farther out weighs on no contour
+// point at all. (1.5 h flagged 5 correct layers of the corpus stairs, where a plane 0.1 mm
+// under a tread cuts the MLS surface's rounding of the nosing, more than 1.5 h from the
+// riser's samples.) Contours are densified to 0.25 h for the test. A layer with
+// kMinUncovered or more such samples is Uncovered.
+constexpr double kCoverSlab = 0.25;  // as kEventBand: a cone tip lost at one layer has about 3 samples in the slab at 100k
+constexpr double kFaceParallel = 0.7;
+constexpr double kCoverRadius = 3.0;
+constexpr double kCoverStep = 0.25;
+constexpr std::size_t kMinUncovered = 3;
+
+// The combinatorial surface, when ζ comes from it (core/morse_analysis.hpp, ZetaSource).
+const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
+  const CombinatorialAnalysis* c = analysis.combinatorial.get();
+  if (!c || analysis.zeta_source != ZetaSource::CombinatorialSurface) return nullptr;
+  return c;
+}
+
+// The level-set loops at zs on the combinatorial surface's components that count.
+std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, double zs) {
+  std::vector<LevelLoop> loops = c.levels->loops(zs);
+  loops.erase(std::remove_if(loops.begin(), loops.end(),
+                             [&](const LevelLoop& l) { return c.topology.components[l.component].negligible; }),
+              loops.end());
+  return loops;
+}
+
+// Seeds along every loop, about a quarter h apart (recovery: a loop whose first point
+// refined onto a neighbouring contour gets another chance from each of them).
+std::vector<Eigen::Vector3d> dense_loop_seeds(const std::vector<LevelLoop>& loops, double h) {
+  std::vector<Eigen::Vector3d> seeds;
+  for (const LevelLoop& l : loops) {
+    double along = 0.0;
+    for (std::size_t i = 0; i < l.points.size(); ++i) {
+      if (i > 0) along += (l.points[i] - l.points[i - 1]).norm();
+      if (i == 0 || along >= kLoopSeedStep * h) {
+        seeds.push_back(l.points[i]);
+        along = 0.0;
+      }
+    }
+  }
+  return seeds;
+}
+
+// Where the marched contours and the combinatorial loops part: loops no contour passes
+// near, contours near no loop (within kLoopMatchFactor h), worded for the report.
+std::string loop_disagreement(const std::vector<LevelLoop>& loops, const std::vector<Contour>& contours, double h) {
+  auto near = [&](const LevelLoop& l, const Contour& c) {
+    const std::size_t stride = std::max<std::size_t>(1, l.points.size() / 16);
+    for (std::size_t i = 0; i < l.points.size(); i += stride)
+      if (distance_to_contour(c, l.points[i]) < kLoopMatchFactor * h) return true;
+    return false;
+  };
+  std::ostringstream w;
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    if (std::any_of(contours.begin(), contours.end(), [&](const Contour& c) { return near(loops[k], c); })) continue;
+    const Eigen::Vector3d& p = loops[k].points.front();
+    w << "; no contour on the surface's loop near (" << p.x() << ", " << p.y() << ", " << p.z() << "), "
+      << loops[k].length << " mm long";
+  }
+  for (const Contour& c : contours) {
+    if (c.points.empty() || std::any_of(loops.begin(), loops.end(), [&](const LevelLoop& l) { return near(l, c); }))
+      continue;
+    const Eigen::Vector3d& p = c.points.front();
+    w << "; a contour near (" << p.x() << ", " << p.y() << ", " << p.z() << ") lies on no loop of the surface";
+  }
+  return w.str();
+}
+
+// Within kEventBand h of a change in the combinatorial surface's count, a layer is
+// NearEvent: when its marched count equals ζ (ok) and ζ differs a band below or above, and
+// when it differs from ζ (mismatch) but equals the count a band below or above, the grid
+// having put the event on the other side of the plane from the MLS surface.
+void note_near_event(const CombinatorialAnalysis& c, double zs, double h, Layer& layer) {
+  const double band = kEventBand * h;
+  const int below = static_cast<int>(level_loops(c, zs - band).size());
+  const int above = static_cast<int>(level_loops(c, zs + band).size());
+  const int marched = static_cast<int>(layer.contours.size());
+  const bool near = layer.status == LayerStatus::Ok ? below != layer.zeta || above != layer.zeta
+                                                      : marched == below || marched == above;
+  if (!near) return;
+  layer.status = LayerStatus::NearEvent;
+  std::ostringstream w;
+  w << "z = " << layer.z << ": the contour count changes within " << band << " mm (" << below << " below, "
+    << layer.zeta << " here, " << above << " above, " << marched << " marched): the count is the MLS surface's, "
+    << "and the part's own may change on the other side of this plane";
+  layer.warnings.push_back(w.str());
+}
+
+// Samples the layer's contours leave out: a sample within kCoverSlab h of the plane, on
+// a face that is not nearly parallel to it, lies within kCoverRadius h of a contour unless
+// the MLS surface lost the feature it samples (a fin thinner than the kernel, a cone's tip,
+// a thin wall's cross-section). Neither ζ nor the marching can see such a loss; the samples
+// do. Returns how many, and one of them.
+std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                              const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  std::vector<Eigen::Vector3d> along;  // contour points at most kCoverStep h apart
+  for (const Contour& c : contours)
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const Eigen::Vector3d& a = c.points[i];
+      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
+      const int pieces = 1 + static_cast<int>((b - a).norm() / (kCoverStep * h));
+      for (int k = 0; k < pieces; ++k) along.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+    }
+  std::unique_ptr<UniformGridIndex> index;
+  if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
+  std::vector<std::uint32_t> hits;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!(std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h)) continue;
+    if (!cloud.normals.empty() && std::abs(cloud.normals[i].dot(f.d)) >= kFaceParallel) continue;
+    if (index) index->radius_search(f.onto(cloud.points[i], zs), kCoverRadius * h, hits);
+    if (index && !hits.empty()) continue;
+    if (count++ == 0) where = cloud.points[i];
+  }
+  return count;
+}
 
 // Slices the plane at height zs (the layer's z, or a height moved off a critical one).
 // `on_plane`: the non-degenerate saddles the plane passes through (paper Figure 5).
@@ -60,6 +192,14 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   layer.zeta = 0;
   for (std::size_t i = 0; i < ents.size(); ++i)
     if (on[i] ? ents[i].type == CriticalType::BottomSaddle : ents[i].height < zs) layer.zeta += ents[i].delta_contours;
+  // With the combinatorial surface, ζ(z) is its number of level-set loops at zs, one per
+  // arc of its Reeb graph crossing zs, right by construction (docs/morse-analysis.md).
+  const CombinatorialAnalysis* comb = certifying_surface(analysis);
+  std::vector<LevelLoop> loops;
+  if (comb) {
+    loops = level_loops(*comb, zs);
+    layer.zeta = static_cast<int>(loops.size());
+  }
   SlicePlane plane{f, zs};
   // Saddles just off the plane (within 0.1 h): the neck's width between the two branches,
   // from the quadratic model of f on the surface, λ0 a² + λ1 b² = 2 (zs − height).
@@ -90,9 +230,11 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     plane.saddles = pinch;
     plane.stop_radius = sc.stop_radius;
   }
-  // Seeds: where each Reeb arc crosses the plane (its polyline runs downward).
+  // Seeds: a point of each combinatorial loop, or where each Reeb arc crosses the plane
+  // (its polyline runs downward).
   std::vector<Eigen::Vector3d> seeds;
-  for (const GraphArc& arc : analysis.reeb.arcs) {
+  for (const LevelLoop& l : loops) seeds.push_back(l.points.front());
+  for (const GraphArc& arc : comb ? std::vector<GraphArc>{} : analysis.reeb.arcs) {
     const double top = ents[static_cast<std::size_t>(arc.upper)].height;
     const double bottom = ents[static_cast<std::size_t>(arc.lower)].height;
     if (!(bottom < zs && zs < top)) continue;
@@ -143,7 +285,25 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
                       " at z = " + std::to_string(e.height) + ", its boundary is used as the contour");
     }
   };
-  if (static_cast<int>(contours.size()) != layer.zeta) {
+  if (comb && static_cast<int>(contours.size()) != layer.zeta) {
+    // Recovery: seeds all along every loop. Seeds from the samples or nearby planes are
+    // not tried: the loops are where the zero set is, so what they do not find is the
+    // marching's (or the grid's) fault, and the report says where.
+    std::ostringstream w;
+    w << "z = " << z << ": " << contours.size() << " contour(s) from one seed per loop, ζ = " << layer.zeta;
+    int open = 0;
+    std::vector<Contour> again = march_from_seeds(surface, plane, dense_loop_seeds(loops, h), march, open, through_saddles);
+    if (static_cast<int>(again.size()) == layer.zeta) {
+      layer.status = LayerStatus::Recovered;
+      w << "; recovered with seeds all along the loops";
+    } else {
+      layer.status = LayerStatus::Mismatch;
+      w << "; " << again.size() << " with seeds all along the loops" << loop_disagreement(loops, again, h);
+    }
+    layer.warnings.push_back(w.str());
+    contours = std::move(again);
+    layer.open_pieces = open;
+  } else if (static_cast<int>(contours.size()) != layer.zeta) {
     // Recovery: seeds from every sample near the plane, nearest first.
     const PointCloud& cloud = surface.cloud();
     std::vector<std::pair<double, std::uint32_t>> near;
@@ -292,7 +452,25 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     }
   }
   // A count that agrees with a ζ(z) from a failed analysis proves nothing.
-  if (!analysis.failures.empty() && layer.status != LayerStatus::Mismatch) layer.status = LayerStatus::Unverified;
+  if (!comb && !analysis.failures.empty() && layer.status != LayerStatus::Mismatch)
+    layer.status = LayerStatus::Unverified;
+  if (comb && (layer.status == LayerStatus::Ok || layer.status == LayerStatus::Mismatch))
+    note_near_event(*comb, zs, h, layer);
+  // Next to one of the surface's own critical heights the slab of the coverage test holds
+  // the near-tangent surface about it, far along the plane from the contour (measured:
+  // 30 samples 3 h off the contour 2e-3 h under a trefoil saddle); there it is not run.
+  bool near_critical = layer.status == LayerStatus::NearEvent;
+  for (const CriticalPoint& e : ents) near_critical |= !comb && std::abs(e.height - zs) < kEventBand * h;
+  Eigen::Vector3d where;
+  const std::size_t lost = near_critical ? 0 : uncovered_samples(surface.cloud(), f, zs, h, contours, where);
+  if (lost >= kMinUncovered && layer.status != LayerStatus::Mismatch) {
+    layer.status = LayerStatus::Uncovered;
+    std::ostringstream w;
+    w << "z = " << z << ": " << lost << " sample(s) near the plane lie farther than " << kCoverRadius * h
+      << " mm from every contour, one at (" << where.x() << ", " << where.y() << ", " << where.z()
+      << "): the MLS surface lost a feature there (thinner than its h = " << h << " mm?)";
+    layer.warnings.push_back(w.str());
+  }
   return layer;
 }
 

@@ -26,7 +26,19 @@ struct SliceContour {
 // it does not; Unverified: the counts agree but the Morse analysis failed its checks, so
 // ζ(z) certifies nothing (measured on the corpus: 4 layers of the 16-part file matched a
 // wrong ζ and would have been certified ok, docs/real-parts.md).
-enum class LayerStatus { Ok, Recovered, Mismatch, Unverified };
+// NearEvent: the combinatorial surface's count changes within kEventBand h of the plane
+// (a hole closing, a part starting, a flat face), and the marched count is one of the
+// counts there (core/slicer.cpp, note_near_event): there the
+// count is the MLS surface's, and the scanned part's event may lie on the other side of
+// the plane, closer than the sampling resolves (measured on the corpus: the stairs'
+// duct closing, the perforated plate's hole rims next to its faces).
+// Uncovered: samples near the plane lie far from every contour (core/slicer.cpp,
+// uncovered_samples): the MLS surface lost the feature they sample, whatever the count.
+enum class LayerStatus { Ok, Recovered, Mismatch, Unverified, NearEvent, Uncovered };
+
+// Half the height band about a plane in which a change of the contour count makes the
+// layer NearEvent, relative to h.
+constexpr double kEventBand = 0.25;
 std::string to_string(LayerStatus status);
 
 struct Layer {

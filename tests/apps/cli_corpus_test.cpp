@@ -97,6 +97,40 @@ TEST_CASE("real parts at 20k points: no layer certified ok with a wrong contour 
   }
 }
 
+TEST_CASE("real parts at 20k points: a low-poly knob gets its genus and components from the combinatorial surface",
+          "[cli][corpus]") {
+  // The smooth critical-point system fails on its facets; the combinatorial surface gives
+  // the mesh's topology (docs/morse-analysis.md). (The stairs, the other flat-faced part
+  // here, are right at 100k points but come out genus 2 at 20k with every check holding:
+  // docs/real-parts.md, still to mend.)
+  const std::string part = "lowpoly";
+  TempDir d;
+  const Prepared p = prepare(d, part);
+  const auto a = run_mlslice({"analyze", p.cloud, "--json", d.file("a.json"), "--threads", "2"});
+  CAPTURE(a.err);
+  CHECK(a.status == 0);
+  CHECK(a.out.find("topology from the combinatorial surface (1 component(s))") != std::string::npos);
+  const std::string json = slurp(d.file("a.json"));
+  const std::size_t g = p.truth.find("\"genus\": ");
+  REQUIRE(g != std::string::npos);
+  const int true_genus = std::atoi(p.truth.c_str() + g + 9);
+  CHECK(json.find("\"genus\": " + std::to_string(true_genus) + ",") != std::string::npos);
+  CHECK(json.find("\"checks_failed\": []") != std::string::npos);
+  // The layers: the exact count on most, and where a layer is certified it is right (the
+  // case above); measured at this commit (docs/real-parts.md).
+  const auto r = run_mlslice({"slice", p.cloud, "-o", d.file("l.cli"), "--planes", p.planes, "--report",
+                              d.file("r.json"), "--threads", "2", "--progress", "none"});
+  REQUIRE(r.status == 0);
+  const auto c = run_program(MLSLICE_CORPUS_TOOL, {"compare", p.slices, d.file("l.cli")});
+  REQUIRE(c.status == 0);
+  const int exact = std::atoi(c.out.c_str() + c.out.find("\"exact_layers\": ") + 16);
+  std::size_t ok = 0;
+  for (const auto& l : layer_statuses(slurp(d.file("r.json")))) ok += l.second == "ok";
+  CAPTURE(exact, ok);
+  CHECK(exact >= 98);  // measured: 100
+  CHECK(ok >= 90);     // measured: 95
+}
+
 TEST_CASE("real parts at 20k points: a blade tapering to a 0.3 mm edge is not an open boundary", "[cli][corpus]") {
   TempDir d;
   const Prepared p = prepare(d, "fins");
