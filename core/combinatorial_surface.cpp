@@ -213,30 +213,36 @@ std::array<int, 4> face_corners(int axis, int side) {
   return out;
 }
 
+// Runs body(i, out) for i in [0, n) on `threads` workers, each appending to its own
+// vector, and joins them in index order (the same result for any thread count).
+template <class T, class Body>
+std::vector<T> gather(std::size_t n, unsigned threads, Body body) {
+  const unsigned workers = std::max(1u, resolve_threads(threads));
+  std::vector<std::vector<T>> found(workers);
+  parallel_for(workers, workers, [&](std::size_t w) {
+    for (std::size_t i = n * w / workers, end = n * (w + 1) / workers; i < end; ++i) body(i, found[w]);
+  });
+  std::vector<T> out;
+  for (auto& f : found) out.insert(out.end(), f.begin(), f.end());
+  return out;
+}
+
 // Cubes across every face the zero set crosses, missing from the band.
 std::vector<Key> missing_neighbours(const std::vector<Key>& cubes, const KeyIndex& band, const Corners& corners,
                                     unsigned threads) {
-  const unsigned workers = std::max(1u, resolve_threads(threads));
-  std::vector<std::vector<Key>> found(workers);
-  parallel_for(workers, workers, [&](std::size_t w) {
-    const std::size_t begin = cubes.size() * w / workers, end = cubes.size() * (w + 1) / workers;
-    for (std::size_t i = begin; i < end; ++i) {
-      bool in[8];
-      for (int c = 0; c < 8; ++c) in[c] = corners.inside(corner_of(cubes[i], c));
-      for (int axis = 0; axis < 3; ++axis)
-        for (int side = 0; side < 2; ++side) {
-          const std::array<int, 4> f = face_corners(axis, side);
-          if (in[f[0]] == in[f[1]] && in[f[0]] == in[f[2]] && in[f[0]] == in[f[3]]) continue;
-          const long at = unkey(cubes[i])[static_cast<std::size_t>(axis)] + (side ? 1 : -1);
-          if (at < 0 || at > kAxisCells) continue;  // off the grid (a band reaching it: TooLarge first)
-          const Key next = shifted(cubes[i], axis, side ? 1 : -1);
-          if (band.find(next) == KeyIndex::kNone) found[w].push_back(next);
-        }
-    }
+  return gather<Key>(cubes.size(), threads, [&](std::size_t i, std::vector<Key>& found) {
+    bool in[8];
+    for (int c = 0; c < 8; ++c) in[c] = corners.inside(corner_of(cubes[i], c));
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        const std::array<int, 4> f = face_corners(axis, side);
+        if (in[f[0]] == in[f[1]] && in[f[0]] == in[f[2]] && in[f[0]] == in[f[3]]) continue;
+        const long at = unkey(cubes[i])[static_cast<std::size_t>(axis)] + (side ? 1 : -1);
+        if (at < 0 || at > kAxisCells) continue;  // off the grid: the surface stays open there
+        const Key next = shifted(cubes[i], axis, side ? 1 : -1);
+        if (band.find(next) == KeyIndex::kNone) found.push_back(next);
+      }
   });
-  std::vector<Key> out;
-  for (auto& f : found) out.insert(out.end(), f.begin(), f.end());
-  return out;
 }
 
 using GridEdge = std::pair<Key, Key>;  // (lower key, higher key)
@@ -268,28 +274,20 @@ void march_tetrahedron(const Key (&v)[4], const bool (&in)[4], std::vector<EdgeT
 }
 
 std::vector<EdgeTriangle> march_cubes(const std::vector<Key>& cubes, const Corners& corners, unsigned threads) {
-  const unsigned workers = std::max(1u, resolve_threads(threads));
-  std::vector<std::vector<EdgeTriangle>> found(workers);
-  parallel_for(workers, workers, [&](std::size_t w) {
-    const std::size_t begin = cubes.size() * w / workers, end = cubes.size() * (w + 1) / workers;
-    for (std::size_t i = begin; i < end; ++i) {
-      Key key[8];
-      bool in[8];
-      for (int c = 0; c < 8; ++c) {
-        key[c] = corner_of(cubes[i], c);
-        in[c] = corners.inside(key[c]);
-      }
-      if (std::all_of(in, in + 8, [&](bool b) { return b == in[0]; })) continue;
-      for (const auto& t : kKuhn) {
-        const Key v[4] = {key[t[0]], key[t[1]], key[t[2]], key[t[3]]};
-        const bool s[4] = {in[t[0]], in[t[1]], in[t[2]], in[t[3]]};
-        march_tetrahedron(v, s, found[w]);
-      }
+  return gather<EdgeTriangle>(cubes.size(), threads, [&](std::size_t i, std::vector<EdgeTriangle>& found) {
+    Key key[8];
+    bool in[8];
+    for (int c = 0; c < 8; ++c) {
+      key[c] = corner_of(cubes[i], c);
+      in[c] = corners.inside(key[c]);
+    }
+    if (std::all_of(in, in + 8, [&](bool b) { return b == in[0]; })) return;
+    for (const auto& t : kKuhn) {
+      const Key v[4] = {key[t[0]], key[t[1]], key[t[2]], key[t[3]]};
+      const bool s[4] = {in[t[0]], in[t[1]], in[t[2]], in[t[3]]};
+      march_tetrahedron(v, s, found);
     }
   });
-  std::vector<EdgeTriangle> out;
-  for (auto& f : found) out.insert(out.end(), f.begin(), f.end());
-  return out;
 }
 
 // One vertex per crossed grid edge, where the linear interpolant of the corner values
