@@ -92,8 +92,8 @@ double corner_value(const MlsSurface& surface, const Eigen::Vector3d& x) {
   surface.neighbours(x, near);
   const PointCloud& cloud = surface.cloud();
   const double h = surface.h();
-  // Far from every sample (deep inside a solid, or far outside): the nearest sample, found
-  // with a wider search, tells the side.
+  // Far from every sample (deep inside a solid, or far outside): the nearest samples, found
+  // with a wider search, tell the side.
   for (double reach = 2.0; near.empty() && reach <= 64.0; reach *= 2.0)
     surface.index().radius_search(x, reach * surface.kernel().cutoff(), near);
   const MlsSample e = evaluate_mls<double>(x, near, cloud.points, cloud.normals, surface.kernel(), MlsOrder::Value);
@@ -116,8 +116,9 @@ double corner_value(const MlsSurface& surface, const Eigen::Vector3d& x) {
   return value == 0.0 ? h : value;  // exactly zero counts as outside
 }
 
-// Grid keys to dense indices: an open-addressing hash table with linear probing (a
-// sorted table with binary searches cost a third of the build on the corpus parts).
+// Grid keys to dense indices: an open-addressing hash table with linear probing (in perf
+// on the chamfered block, binary searches in sorted key tables had been the largest cost
+// after the MLS evaluations).
 class KeyIndex {
  public:
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
