@@ -236,15 +236,8 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
   std::vector<Eigen::Vector3d> marched;
   std::unique_ptr<UniformGridIndex> marched_index;
   std::vector<std::uint32_t> hits;
-  auto remember = [&](const Contour& c) {
-    // Vertices at most 0.5 h apart so that the grid test sees every part of the contour.
-    for (std::size_t i = 0; i < c.points.size(); ++i) {
-      const Eigen::Vector3d& a = c.points[i];
-      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
-      const int pieces = 1 + static_cast<int>((b - a).norm() / (0.25 * h));
-      for (int k = 0; k < pieces; ++k) marched.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
-    }
-  };
+  // Points at most a quarter h apart, so that the grid test sees every part of the contour.
+  auto remember = [&](const Contour& c) { densify_contour(c, 0.25 * h, marched); };
   auto reindex = [&] { marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h); };
   for (const Contour& c : known) {
     found.push_back(c);
@@ -276,6 +269,15 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
       std::remove_if(found.begin(), found.end(), [](const Contour& c) { return c.status != ContourStatus::Closed; }),
       found.end());
   return found;
+}
+
+void densify_contour(const Contour& c, double step, std::vector<Eigen::Vector3d>& out) {
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    const Eigen::Vector3d& a = c.points[i];
+    const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
+    const int pieces = 1 + static_cast<int>((b - a).norm() / step);
+    for (int k = 0; k < pieces; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+  }
 }
 
 double distance_to_contour(const Contour& c, const Eigen::Vector3d& p) {

@@ -94,6 +94,10 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
                                       const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open,
                                       const std::vector<Contour>& known = {});
 
+// Appends the points of the closed polygon c with extra points on its edges, so that no
+// two consecutive ones are more than `step` apart (for neighbour tests against a contour).
+void densify_contour(const Contour& c, double step, std::vector<Eigen::Vector3d>& out);
+
 // Distance from p to the polyline (closed contours include the closing segment).
 double distance_to_contour(const Contour& c, const Eigen::Vector3d& p);
 

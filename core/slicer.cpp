@@ -153,13 +153,7 @@ void note_near_event(const CombinatorialAnalysis& c, double zs, double h, Layer&
 std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
                               const std::vector<Contour>& contours, Eigen::Vector3d& where) {
   std::vector<Eigen::Vector3d> along;  // contour points at most kCoverStep h apart
-  for (const Contour& c : contours)
-    for (std::size_t i = 0; i < c.points.size(); ++i) {
-      const Eigen::Vector3d& a = c.points[i];
-      const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
-      const int pieces = 1 + static_cast<int>((b - a).norm() / (kCoverStep * h));
-      for (int k = 0; k < pieces; ++k) along.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
-    }
+  for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along);
   std::unique_ptr<UniformGridIndex> index;
   if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
   std::vector<std::uint32_t> hits;
@@ -234,7 +228,8 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // (its polyline runs downward).
   std::vector<Eigen::Vector3d> seeds;
   for (const LevelLoop& l : loops) seeds.push_back(l.points.front());
-  for (const GraphArc& arc : comb ? std::vector<GraphArc>{} : analysis.reeb.arcs) {
+  const std::vector<GraphArc> no_arcs;
+  for (const GraphArc& arc : comb ? no_arcs : analysis.reeb.arcs) {
     const double top = ents[static_cast<std::size_t>(arc.upper)].height;
     const double bottom = ents[static_cast<std::size_t>(arc.lower)].height;
     if (!(bottom < zs && zs < top)) continue;
@@ -461,7 +456,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // 30 samples 3 h off the contour 2e-3 h under a trefoil saddle); there it is not run.
   bool near_critical = layer.status == LayerStatus::NearEvent;
   for (const CriticalPoint& e : ents) near_critical |= !comb && std::abs(e.height - zs) < kEventBand * h;
-  Eigen::Vector3d where;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
   const std::size_t lost = near_critical ? 0 : uncovered_samples(surface.cloud(), f, zs, h, contours, where);
   if (lost >= kMinUncovered && layer.status != LayerStatus::Mismatch) {
     layer.status = LayerStatus::Uncovered;
