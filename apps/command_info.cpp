@@ -89,7 +89,7 @@ void print_json(const PreparedInput& in, const ProbeReport& probe, double total)
   j.field("average_spacing", in.average_spacing);
   j.field("h", in.h);
   j.field("h_automatic", in.h_automatic);
-  if (in.h_automatic) j.field("noise_sigma", in.noise_sigma);
+  if (in.h_automatic) j.field("noise_sigma", in.noise_sigma).field("fit_spread", in.fit_spread);
   j.field("cutoff", in.surface->kernel().cutoff());
   j.key("boundary").begin_object();
   j.field("closed", !is_open(in)).field("open_boundary_samples", in.boundary.samples.size());
@@ -129,11 +129,13 @@ void print_text(const PreparedInput& in, const ProbeReport& probe, double total)
   o << "spacing     " << in.average_spacing << " mm (mean distance to the 6 nearest neighbours)\n";
   o << "h           " << in.h << " mm ("
     << (!in.h_automatic                                     ? "--mls-h"
-        : in.h > kAutoHFactor * in.average_spacing * 1.0001 ? "3 x spacing: noisy"
+        : in.h > kAutoHFactor * in.average_spacing * 1.0001 ? "3 x spacing: the surface at 2 x fits the samples loosely"
                                                             : "2 x spacing")
     << "), cutoff " << in.surface->kernel().cutoff() << " mm\n";
   if (in.h_automatic)
-    o << "noise       " << in.noise_sigma << " mm estimated (spread of the samples about the surface at 2 x spacing)\n";
+    o << "noise       " << in.noise_sigma << " mm estimated (the samples about their same-side neighbours' planes)\n"
+      << "fit         " << in.fit_spread << " mm (spread of the samples about the surface at 2 x spacing; over "
+      << kFitThreshold * in.average_spacing << " mm raises h)\n";
   if (is_open(in))
     o << "boundary    open: " << in.boundary.samples.size() << " samples on an open boundary around ["
       << v3(in.boundary.centre) << "], box [" << v3(in.boundary.min) << "] .. [" << v3(in.boundary.max)

@@ -83,7 +83,7 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
   j.field("warnings", warnings);
   j.key("mls").begin_object();
   j.field("points", in.cloud.size()).field("h", in.h).field("average_spacing", in.average_spacing);
-  j.field("h_automatic", in.h_automatic).field("noise_sigma", in.noise_sigma);
+  j.field("h_automatic", in.h_automatic).field("noise_sigma", in.noise_sigma).field("fit_spread", in.fit_spread);
   j.field("cutoff", in.surface->kernel().cutoff()).field("normals", in.normals_estimated ? "estimated" : "file");
   j.end_object();
   j.field("chord_tol", so.march.chord_tol).field("bias_correction", so.bias_correction);

@@ -7,6 +7,7 @@
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
 #include "core/noise_estimate.hpp"
+#include "core/surface_fit.hpp"
 #include "core/spatial_sort.hpp"
 #include "core/uniform_grid_index.hpp"
 #include "core/validate_cloud.hpp"
@@ -118,7 +119,8 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
   in.timing.emplace_back("index", timer.lap());
   if (in.h_automatic) {
     in.noise_sigma = estimate_noise(*in.surface, kNoiseProbes, o.threads).sigma;
-    if (in.noise_sigma > kNoiseThreshold * in.average_spacing) {
+    in.fit_spread = measure_surface_fit(*in.surface, kFitProbes, o.threads).spread;
+    if (in.fit_spread > kFitThreshold * in.average_spacing) {
       in.h = kNoisyHFactor * in.average_spacing;
       build_surface();
     }

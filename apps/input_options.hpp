@@ -17,13 +17,16 @@
 namespace mlslice {
 
 // Automatic h (unless --mls-h): kAutoHFactor x average spacing (mean distance to the 6
-// nearest neighbours), raised to kNoisyHFactor x spacing when the noise estimated at that
-// h exceeds kNoiseThreshold x spacing. Measured in docs/mls-surface.md ("Choosing h"):
+// nearest neighbours), raised to kNoisyHFactor x spacing when the samples' spread about
+// the surface at that h (core/surface_fit.hpp: noise, and sharp edges the surface rounds)
+// exceeds kFitThreshold x spacing. Measured in docs/mls-surface.md ("Choosing h"):
 // 2 x spacing keeps the topology of every clean fixture and 1.5 x does not; with noise of
-// 0.25-1 % of the model size, 3 x spacing keeps it on all of them and 2 x on few.
+// 0.25-1 % of the model size, 3 x spacing keeps it on all of them and 2 x on few; on the
+// corpus's clean CAD parts, whose sharp edges raise the spread, 3 x measured better than
+// 2 x on seven of nine.
 constexpr double kAutoHFactor = 2.0;
 constexpr double kNoisyHFactor = 3.0;
-constexpr double kNoiseThreshold = 0.1;
+constexpr double kFitThreshold = 0.1;
 
 
 struct InputOptions {
@@ -56,7 +59,8 @@ struct PreparedInput {
   double average_spacing = 0.0;
   double h = 0.0;
   bool h_automatic = true;
-  double noise_sigma = 0.0;  // estimated at 2 x spacing (automatic h only)
+  double noise_sigma = 0.0;  // the samples' noise, core/noise_estimate.hpp (automatic h only)
+  double fit_spread = 0.0;   // the samples' spread about the surface at 2 x spacing (automatic h only)
   std::string index_kind = "grid";
   std::unique_ptr<SpatialIndex> index;
   std::unique_ptr<MlsSurface> surface;

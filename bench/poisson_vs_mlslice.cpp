@@ -12,7 +12,7 @@
 #include "core/slicer.hpp"
 #include "core/spatial_sort.hpp"
 #include "core/uniform_grid_index.hpp"
-#include "core/noise_estimate.hpp"
+#include "core/surface_fit.hpp"
 #include "core/open_boundary.hpp"
 #include "io/point_cloud_normals.hpp"
 #include "io/read_point_cloud.hpp"
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   mlslice::spatial_sort(cloud, 3 * h);
   auto index = std::make_unique<mlslice::UniformGridIndex>(cloud.points, 3 * h);
   auto surface = std::make_unique<mlslice::MlsSurface>(cloud, *index, h);
-  if (mlslice::estimate_noise(*surface, 2000, threads).sigma > 0.1 * spacing) {  // as the command line does
+  if (mlslice::measure_surface_fit(*surface, 2000, threads).spread > 0.1 * spacing) {  // as the command line does
     h = 3.0 * spacing;
     index = std::make_unique<mlslice::UniformGridIndex>(cloud.points, 3 * h);
     surface = std::make_unique<mlslice::MlsSurface>(cloud, *index, h);

@@ -16,6 +16,7 @@ add_library(mlslice_core
   morse_analysis.cpp
   mls_projection.cpp
   noise_estimate.cpp
+  surface_fit.cpp
   sample_parts.cpp
   open_boundary.cpp
   polygon_crossing.cpp

@@ -20,6 +20,7 @@ add_executable(mlslice_core_tests
   core/mls_kernel_test.cpp
   core/mls_projection_test.cpp
   core/noise_estimate_test.cpp
+  core/surface_fit_test.cpp
   core/open_boundary_test.cpp
   core/polygon_crossing_test.cpp
   core/rasterize_test.cpp

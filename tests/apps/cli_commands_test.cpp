@@ -223,7 +223,11 @@ TEST_CASE("info raises h to 3 x spacing on a noisy scan", "[cli]") {
   const auto a = run_mlslice({"info", clean, "--probe", "50"});
   CHECK(a.out.find("(2 x spacing)") != std::string::npos);
   const auto b = run_mlslice({"info", noisy, "--probe", "50"});
-  CHECK(b.out.find("(3 x spacing: noisy)") != std::string::npos);
+  CHECK(b.out.find("(3 x spacing: the surface at 2 x fits the samples loosely)") != std::string::npos);
+  // The noise estimate reads the 0.2 mm it was given, and ~0 on the clean sample.
+  const auto noise_of = [](const std::string& out) { return std::stod(out.substr(out.find("noise       ") + 12)); };
+  CHECK(noise_of(b.out) == Approx(0.2).epsilon(0.15));
+  CHECK(noise_of(a.out) < 0.02);
 }
 
 TEST_CASE("analyze keeps the topology of every fixture with noise of 1 % of its size", "[cli][analyze][noise]") {

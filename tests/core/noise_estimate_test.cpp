@@ -23,3 +23,15 @@ TEST_CASE("a clean sample has almost no noise", "[noise]") {
   CHECK(e.sigma < 0.1 * test::nominal_spacing(*s.shape, 20000));
   CHECK(e.mean > 0);  // the MLS shrinkage: the samples lie outside the surface
 }
+
+TEST_CASE("the noise estimate does not take a box's sharp edges for noise", "[noise]") {
+  const double sigma = GENERATE(0.0, 0.1);
+  CAPTURE(sigma);
+  const auto s = test::sampled_surface(ShapeKind::Box, 20000, sigma);
+  const NoiseEstimate e = estimate_noise(*s.surface);
+  CHECK(e.samples > 1900);
+  if (sigma == 0.0)
+    CHECK(e.sigma < 1e-6);  // flat faces: every same-side plane passes through its samples
+  else
+    CHECK(e.sigma == Approx(sigma).epsilon(0.15));
+}
