@@ -78,6 +78,8 @@ void check_critical_points(MorseAnalysis& a) {
          " was found: a closed surface has both (its critical points were lost or cancelled)");
 }
 
+}  // namespace
+
 // Genus, components, the source of ζ and the final verdict. When the critical points pass
 // every check they stay the analysis's, and the combinatorial surface must agree with
 // them. When they fail and the combinatorial surface is closed, its topology is the
@@ -98,6 +100,18 @@ void settle_topology(MorseAnalysis& a) {
         s << "a component of the combinatorial surface has χ = " << k.euler << " (a closed surface has an even χ <= 2)";
         own.push_back(s.str());
       }
+    // The critical points' checks can all hold with a wrong count of minima and maxima;
+    // then their component count parts from the samples' own (an independent count) while
+    // the combinatorial surface's matches it, and the critical points are the wrong ones
+    // (measured: 3 components for 1 on the corpus stairs at h = 3 spacings).
+    const bool points_miscount = static_cast<std::size_t>(a.components) != a.sample_parts &&
+                                 t.counted == a.sample_parts && t.genus >= 0;
+    if (a.failures.empty() && points_miscount) {
+      std::ostringstream s;
+      s << "the critical points give " << a.components << " component(s), the samples form " << a.sample_parts
+        << " part(s)";
+      a.failures.push_back(s.str());
+    }
     if (a.failures.empty() && (t.genus != a.genus || static_cast<int>(t.counted) != a.components)) {
       std::ostringstream s;
       s << "the critical points give genus " << a.genus << " and " << a.components
@@ -123,12 +137,15 @@ void settle_topology(MorseAnalysis& a) {
   // Independent of both: the samples' own parts (docs/morse-analysis.md).
   if (static_cast<std::size_t>(a.components) != a.sample_parts) {
     std::ostringstream s;
-    s << (closed ? "the combinatorial surface" : "the Reeb graph") << " has " << a.components
+    s << (a.zeta_source == ZetaSource::CombinatorialSurface ? "the combinatorial surface" : "the Reeb graph")
+      << " has " << a.components
       << " component(s) but the samples form " << a.sample_parts << " separate part(s) (neighbours within "
       << kSamplePartsRadius << " h)";
     a.failures.push_back(s.str());
   }
 }
+
+namespace {
 
 // The MLS surface keeps a part's topology only where it averages the noise away: g at a
 // point weighs the samples within about h, so its zero set wanders by about σ / √k for k

@@ -67,4 +67,10 @@ constexpr std::size_t kNoiseDensityProbes = 200;
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& options);
 
+// The step of analyse_morse that reconciles the critical points' result (genus,
+// components, failures already in `a`) with the combinatorial surface's and the samples'
+// parts (a.sample_parts), and chooses a.zeta_source (docs/morse-analysis.md, "Which one
+// the analysis uses"). Public so that tests can give it results made by hand.
+void settle_topology(MorseAnalysis& a);
+
 }  // namespace mlslice

@@ -25,6 +25,7 @@ add_executable(mlslice_core_tests
   core/polygon_crossing_test.cpp
   core/rasterize_test.cpp
   core/combinatorial_topology_test.cpp
+  core/morse_analysis_test.cpp
   core/reeb_graph_test.cpp
   core/saddle_contours_test.cpp
   core/slicer_test.cpp

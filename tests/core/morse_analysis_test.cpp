@@ -1,0 +1,76 @@
+// How analyse_morse reconciles its two topologies (settle_topology), on results made by
+// hand: which source wins, and what is a failed check.
+#include "core/morse_analysis.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace mlslice;
+
+namespace {
+
+// A combinatorial surface of one counted component of genus `genus`, closed unless
+// boundary edges are given.
+std::shared_ptr<const CombinatorialAnalysis> closed_surface(int genus, std::size_t boundary_edges = 0) {
+  auto c = std::make_shared<CombinatorialAnalysis>();
+  c->surface.status = CombinatorialStatus::Ok;
+  SurfaceComponent k;
+  k.euler = 2 - 2 * genus;
+  k.genus = genus;
+  c->topology.components = {k};
+  c->topology.euler = k.euler;
+  c->topology.genus = genus;
+  c->topology.counted = 1;
+  c->topology.boundary_edges = boundary_edges;
+  return c;
+}
+
+MorseAnalysis passing_points(int genus, int components, std::size_t sample_parts) {
+  MorseAnalysis a;
+  a.genus = genus;
+  a.components = components;
+  a.euler_characteristic = 2 * components - 2 * genus;
+  a.sample_parts = sample_parts;
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("critical points that pass their checks and agree stay the analysis's", "[morse][settle]") {
+  MorseAnalysis a = passing_points(1, 1, 1);
+  a.combinatorial = closed_surface(1);
+  settle_topology(a);
+  CHECK(a.failures.empty());
+  CHECK(a.zeta_source == ZetaSource::CriticalPoints);
+}
+
+TEST_CASE("critical points that pass but miscount the parts the samples form give way", "[morse][settle]") {
+  // Measured once on the corpus stairs: every check held with 3 components for 1.
+  MorseAnalysis a = passing_points(1, 3, 1);
+  a.combinatorial = closed_surface(1);
+  settle_topology(a);
+  CHECK(a.failures.empty());
+  CHECK(a.zeta_source == ZetaSource::CombinatorialSurface);
+  CHECK(a.components == 1);
+  CHECK(a.genus == 1);
+  REQUIRE(a.warnings.size() == 1);
+  CHECK(a.warnings[0] == "critical points: the critical points give 3 component(s), the samples form 1 part(s)");
+}
+
+TEST_CASE("a genus the two analyses disagree on, with no referee, is a failed check", "[morse][settle]") {
+  MorseAnalysis a = passing_points(2, 1, 1);
+  a.combinatorial = closed_surface(1);
+  settle_topology(a);
+  REQUIRE(a.failures.size() == 1);
+  CHECK(a.failures[0] == "the critical points give genus 2 and 1 component(s), the combinatorial surface genus 1 and 1");
+  CHECK(a.zeta_source == ZetaSource::CriticalPoints);
+}
+
+TEST_CASE("an open combinatorial surface leaves the critical points' failures standing", "[morse][settle]") {
+  MorseAnalysis a = passing_points(1, 1, 1);
+  a.failures.push_back("the Euler identity fails");
+  a.combinatorial = closed_surface(1, 12);
+  settle_topology(a);
+  REQUIRE(a.failures.size() == 2);
+  CHECK(a.failures[1] == "the combinatorial surface is not closed (12 boundary edges)");
+  CHECK(a.zeta_source == ZetaSource::CriticalPoints);
+}
