@@ -103,7 +103,8 @@ void settle_topology(MorseAnalysis& a) {
     // The critical points' checks can all hold with a wrong count of minima and maxima;
     // then their component count parts from the samples' own (an independent count) while
     // the combinatorial surface's matches it, and the critical points are the wrong ones
-    // (measured: 3 components for 1 on the corpus stairs at h = 3 spacings).
+    // (seen once: 3 components for 1 on the corpus stairs, in the sheet-weight trial of
+    // docs/mls-surface.md).
     const bool points_miscount = static_cast<std::size_t>(a.components) != a.sample_parts &&
                                  t.counted == a.sample_parts && t.genus >= 0;
     if (a.failures.empty() && points_miscount) {
