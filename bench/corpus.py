@@ -5,7 +5,7 @@ run `mlslice analyze` and `mlslice slice` at the truth's 100 planes, compare the
 with the exact mesh slices, run the Poisson route on the same points, and print one table.
 
     bench/corpus.sh [--points N] [--variants clean,noise1,noise2,nonormals] [--parts a,b]
-                    [--timeout S] [--threads T] [--json OUT.json]
+                    [--timeout S] [--threads T] [--json OUT.json] [--mlslice "OPTIONS"]
 
 Variants: clean (face normals), noise1 / noise2 (Gaussian noise of 0.1 % / 0.2 % of the
 diagonal, face normals of the clean mesh), nonormals (clean, no normals in the file:
@@ -60,7 +60,7 @@ def one(name, stl, variant, args):
     row = {"part": name, "variant": variant, "true_genus": truth["genus"], "true_components": truth["components"],
            "closed_mesh": truth["closed"]}
     planes = ",".join(repr(z) for z in truth["planes"])
-    threads = ["--threads", str(args.threads)]
+    threads = ["--threads", str(args.threads)] + args.mlslice.split()
     rc, out, err, secs = run([os.path.join(BIN, "mlslice"), "analyze", base + ".ply", "--json", base + ".analysis.json"]
                              + threads, args.timeout)
     row["analyze_s"] = round(secs, 2)
@@ -150,6 +150,7 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--no-poisson", action="store_true")
     ap.add_argument("--json", default="")
+    ap.add_argument("--mlslice", default="", help="options added to every mlslice analyze and slice, e.g. '--normal-fit pca'")
     args = ap.parse_args()
     os.makedirs(OUT, exist_ok=True)
     rows = []
