@@ -49,9 +49,18 @@ constexpr double kValueFloor = 0.01;
 // axis-aligned flat faces CAD parts have at their bounding box never lie on a grid plane.
 constexpr double kOriginShift[3] = {0.38196601, 0.29289322, 0.20710678};
 
+// Corners farther than this many h outside the samples' bounding box are outside the
+// part whatever the samples say. The MLS zero set lies within about h of the samples, but
+// past a feature thinner than the spacing (a blade's edge with no sample on its end face)
+// the tangent planes of both its sides call every point between their planes inside, and
+// the band followed that "inside" off the grid, leaving the surface open (measured: 12
+// boundary edges 2.8 mm beyond the corpus heat sink's blade tip). The box closes it.
+constexpr double kOutsideBoxFactor = 1.5;
+
 struct Grid {
   Eigen::Vector3d origin;
   double cell = 1.0;
+  Eigen::Vector3d box_min, box_max;  // the samples' box grown by kOutsideBoxFactor h
   Eigen::Vector3d at(Key key) const {
     const std::array<long, 3> ijk = unkey(key);
     return origin + cell * Eigen::Vector3d(static_cast<double>(ijk[0]), static_cast<double>(ijk[1]),
@@ -199,7 +208,9 @@ void evaluate_new_corners(const MlsSurface& surface, const Grid& grid, const std
   corners.values.resize(corners.index.size());
   parallel_for(corners.index.size() - first, threads, [&](std::size_t i) {
     const auto k = static_cast<std::uint32_t>(first + i);
-    corners.values[k] = corner_value(surface, grid.at(corners.index.key(k)));
+    const Eigen::Vector3d x = grid.at(corners.index.key(k));
+    const bool beyond = (x.array() < grid.box_min.array()).any() || (x.array() > grid.box_max.array()).any();
+    corners.values[k] = beyond ? surface.h() : corner_value(surface, x);
   });
 }
 
@@ -237,7 +248,7 @@ std::vector<Key> missing_neighbours(const std::vector<Key>& cubes, const KeyInde
         const std::array<int, 4> f = face_corners(axis, side);
         if (in[f[0]] == in[f[1]] && in[f[0]] == in[f[2]] && in[f[0]] == in[f[3]]) continue;
         const long at = unkey(cubes[i])[static_cast<std::size_t>(axis)] + (side ? 1 : -1);
-        if (at < 0 || at > kAxisCells) continue;  // off the grid: the surface stays open there
+        if (at < 0 || at > kAxisCells) continue;  // off the grid (not reached: the grown box is outside)
         const Key next = shifted(cubes[i], axis, side ? 1 : -1);
         if (band.find(next) == KeyIndex::kNone) found.push_back(next);
       }
@@ -323,7 +334,10 @@ CombinatorialSurface build_combinatorial_surface(const MlsSurface& surface, cons
   out.cell = grid.cell;
   out.h = surface.h();
   const BoundingBox box = bounding_box(cloud.points);
-  for (int a = 0; a < 3; ++a) grid.origin(a) = box.min(a) - (2.0 + kOriginShift[a]) * grid.cell;
+  grid.box_min = box.min - Eigen::Vector3d::Constant(kOutsideBoxFactor * surface.h());
+  grid.box_max = box.max + Eigen::Vector3d::Constant(kOutsideBoxFactor * surface.h());
+  // Two corners of margin below the grown box: the grid's lowest faces are all outside.
+  for (int a = 0; a < 3; ++a) grid.origin(a) = grid.box_min(a) - (1.0 + kOriginShift[a]) * grid.cell;
   if (((box.max - grid.origin) / grid.cell).maxCoeff() > static_cast<double>(kAxisCells) - 4.0) {
     out.status = CombinatorialStatus::TooLarge;
     return out;

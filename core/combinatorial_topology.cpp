@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel_for.hpp"
 #include "core/union_find.hpp"
 
 namespace mlslice {
@@ -106,7 +107,8 @@ void recount(SurfaceTopology& t) {
   }
 }
 
-void drop_unsupported(SurfaceTopology& t, const CombinatorialSurface& surface, const MlsSurface& mls) {
+void drop_unsupported(SurfaceTopology& t, const CombinatorialSurface& surface, const MlsSurface& mls,
+                      unsigned threads) {
   // Up to kSupportProbes vertices of each component, spread over its vertex list.
   std::vector<std::vector<std::uint32_t>> probes(t.components.size());
   for (std::uint32_t v = 0; v < surface.vertices.size(); ++v) {
@@ -125,6 +127,23 @@ void drop_unsupported(SurfaceTopology& t, const CombinatorialSurface& surface, c
     if (2 * supported < probes[c].size()) t.components[c].negligible = t.components[c].unsupported = true;
   }
   recount(t);
+  // How much of what counts lies away from the data: triangles whose three vertices are
+  // all farther than kFarRadius h from every sample.
+  std::vector<char> far(surface.vertices.size(), 0);
+  parallel_for(surface.vertices.size(), threads, [&](std::size_t v) {
+    if (t.components[t.vertex_component[v]].negligible) return;
+    thread_local std::vector<std::uint32_t> hits;
+    mls.index().radius_search(surface.vertices[v], kFarRadius * mls.h(), hits);
+    far[v] = hits.empty();
+  });
+  t.far_area = 0.0;
+  for (const auto& tri : surface.triangles) {
+    if (!(far[tri[0]] && far[tri[1]] && far[tri[2]])) continue;
+    const Eigen::Vector3d& a = surface.vertices[tri[0]];
+    const double area = 0.5 * (surface.vertices[tri[1]] - a).cross(surface.vertices[tri[2]] - a).norm();
+    if (t.far_area == 0.0) t.far_at = a;
+    t.far_area += area;
+  }
 }
 
 LevelSetIndex::LevelSetIndex(const CombinatorialSurface& surface, const SurfaceEdges& edges,
@@ -224,7 +243,7 @@ std::shared_ptr<const CombinatorialAnalysis> analyse_combinatorial(const MlsSurf
   a->surface = build_combinatorial_surface(surface, options);
   a->edges = surface_edges(a->surface);
   a->topology = surface_topology(a->surface, a->edges);
-  drop_unsupported(a->topology, a->surface, surface);
+  drop_unsupported(a->topology, a->surface, surface, options.threads);
   a->levels = std::make_unique<LevelSetIndex>(a->surface, a->edges, a->topology, f);
   return a;
 }

@@ -48,6 +48,7 @@ constexpr double kNegligibleExtent = 2.5;
 // The zero set passes within the noise of the samples; clean, within about half the
 // spacing (a quarter h).
 constexpr double kSupportRadius = 0.5;
+constexpr double kFarRadius = 1.0;
 constexpr std::size_t kSupportProbes = 64;
 
 struct SurfaceTopology {
@@ -59,6 +60,11 @@ struct SurfaceTopology {
   int genus = 0;                                  // summed over them
   std::size_t counted = 0;                        // components that count
   std::vector<std::uint32_t> vertex_component;  // index into components, per vertex
+  // The area (mm²) of the counted components' triangles whose vertices all lie farther
+  // than kFarRadius h from every sample: surface where no data is (filled by
+  // drop_unsupported), and one vertex of it.
+  double far_area = 0.0;
+  Eigen::Vector3d far_at{0, 0, 0};
 };
 
 // The surface's edges, shared by the topology and the level sets.
@@ -73,8 +79,9 @@ SurfaceEdges surface_edges(const CombinatorialSurface& surface);
 SurfaceTopology surface_topology(const CombinatorialSurface& surface, const SurfaceEdges& edges);
 
 // Marks the components the samples do not support (SurfaceComponent::unsupported) as
-// negligible, and counts again.
-void drop_unsupported(SurfaceTopology& topology, const CombinatorialSurface& surface, const MlsSurface& mls);
+// negligible, counts again, and measures the counted surface's far_area.
+void drop_unsupported(SurfaceTopology& topology, const CombinatorialSurface& surface, const MlsSurface& mls,
+                      unsigned threads = 0);
 
 // Sums χ, genus and the count over the components that are not negligible.
 void recount(SurfaceTopology& topology);

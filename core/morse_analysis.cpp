@@ -100,6 +100,17 @@ void settle_topology(MorseAnalysis& a) {
         s << "a component of the combinatorial surface has χ = " << k.euler << " (a closed surface has an even χ <= 2)";
         own.push_back(s.str());
       }
+    // Surface where no data is: the combinatorial surface built its topology from signs
+    // the samples do not support (past a blade's edge the two sides' planes call the gap
+    // between them inside, up to the samples' box).
+    const double far_limit = kMaxFarArea * c->surface.h * c->surface.h;
+    if (t.far_area > far_limit) {
+      std::ostringstream s;
+      s << "the combinatorial surface has " << t.far_area << " mm² farther than " << kFarRadius
+        << " h from every sample (more than " << far_limit << " mm²), around (" << t.far_at.x() << ", "
+        << t.far_at.y() << ", " << t.far_at.z() << ")";
+      own.push_back(s.str());
+    }
     // The critical points' checks can all hold with a wrong count of minima and maxima;
     // then their component count parts from the samples' own (an independent count) while
     // the combinatorial surface's matches it, and the critical points are the wrong ones

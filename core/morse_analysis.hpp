@@ -63,6 +63,13 @@ constexpr double kSamplePartsRadius = 2.0;
 // h = 0.8 mm (5000 points, σ 0.4 mm, 4.8 samples within h) 0.19 h, and its combinatorial
 // surface has genus 27 (true: 1). The threshold sits between, a factor 2 from each.
 constexpr double kMaxNoiseWander = 0.1;
+// The most area (in h²) the combinatorial surface may have farther than kFarRadius h from
+// every sample (SurfaceTopology::far_area). Measured at 100k points: at most 0.66 h² on
+// the parts it gets right (the eight corpus parts clean and five at 0.2 % noise, Debian's
+// example002, 006, 018 and candleStand); 7.0 h² on the heat sink, whose surface runs past
+// its blade's edge to the samples' box (genus 36 for 0 without this check), and 50 h² on
+// Debian's LetterBlock (genus 4 for 0 with every other check holding).
+constexpr double kMaxFarArea = 2.0;
 constexpr std::size_t kNoiseDensityProbes = 200;
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& options);

@@ -74,3 +74,35 @@ TEST_CASE("an open combinatorial surface leaves the critical points' failures st
   CHECK(a.failures[1] == "the combinatorial surface is not closed (12 boundary edges)");
   CHECK(a.zeta_source == ZetaSource::CriticalPoints);
 }
+
+TEST_CASE("a combinatorial surface with area far from every sample is a failed check", "[morse][settle]") {
+  // The critical points fail, and the closed surface would take over unless too much of it
+  // lies farther than h from the samples (what the heat sink's blade and LetterBlock showed).
+  auto settle_with_far_area = [](double far_area) {
+    MorseAnalysis a = passing_points(1, 1, 1);
+    a.failures.push_back("the Euler identity fails");
+    auto c = std::make_shared<CombinatorialAnalysis>();
+    c->surface.status = CombinatorialStatus::Ok;
+    c->surface.h = 2.0;
+    c->topology.components = {SurfaceComponent{}};
+    c->topology.components[0].euler = 0;
+    c->topology.components[0].genus = 1;
+    c->topology.genus = 1;
+    c->topology.counted = 1;
+    c->topology.far_area = far_area;
+    c->topology.far_at = Eigen::Vector3d(1, 2, 3);
+    a.combinatorial = c;
+    settle_topology(a);
+    return a;
+  };
+  const MorseAnalysis far = settle_with_far_area(12.0);
+  REQUIRE(far.failures.size() == 2);
+  CHECK(far.failures[1] ==
+        "the combinatorial surface has 12 mm² farther than 1 h from every sample (more than 8 mm²), around (1, 2, 3)");
+  CHECK(far.zeta_source == ZetaSource::CriticalPoints);
+  // At 2 h² (8 mm² here) or less it is the surface's, and the failure becomes a warning.
+  const MorseAnalysis near = settle_with_far_area(8.0);
+  CHECK(near.failures.empty());
+  CHECK(near.zeta_source == ZetaSource::CombinatorialSurface);
+  CHECK(near.warnings == std::vector<std::string>{"critical points: the Euler identity fails"});
+}
