@@ -33,21 +33,24 @@ MorseAnalysis passing_points(int genus, int components, std::size_t sample_parts
   return a;
 }
 
+// `a` settled against the combinatorial surface `c`.
+MorseAnalysis settled(MorseAnalysis a, std::shared_ptr<const CombinatorialAnalysis> c) {
+  a.combinatorial = std::move(c);
+  settle_topology(a);
+  return a;
+}
+
 }  // namespace
 
 TEST_CASE("critical points that pass their checks and agree stay the analysis's", "[morse][settle]") {
-  MorseAnalysis a = passing_points(1, 1, 1);
-  a.combinatorial = closed_surface(1);
-  settle_topology(a);
+  const MorseAnalysis a = settled(passing_points(1, 1, 1), closed_surface(1));
   CHECK(a.failures.empty());
   CHECK(a.zeta_source == ZetaSource::CriticalPoints);
 }
 
 TEST_CASE("critical points that pass but miscount the parts the samples form give way", "[morse][settle]") {
   // Measured once on the corpus stairs: every check held with 3 components for 1.
-  MorseAnalysis a = passing_points(1, 3, 1);
-  a.combinatorial = closed_surface(1);
-  settle_topology(a);
+  const MorseAnalysis a = settled(passing_points(1, 3, 1), closed_surface(1));
   CHECK(a.failures.empty());
   CHECK(a.zeta_source == ZetaSource::CombinatorialSurface);
   CHECK(a.components == 1);
@@ -57,9 +60,7 @@ TEST_CASE("critical points that pass but miscount the parts the samples form giv
 }
 
 TEST_CASE("a genus the two analyses disagree on, with no referee, is a failed check", "[morse][settle]") {
-  MorseAnalysis a = passing_points(2, 1, 1);
-  a.combinatorial = closed_surface(1);
-  settle_topology(a);
+  const MorseAnalysis a = settled(passing_points(2, 1, 1), closed_surface(1));
   REQUIRE(a.failures.size() == 1);
   CHECK(a.failures[0] == "the critical points give genus 2 and 1 component(s), the combinatorial surface genus 1 and 1");
   CHECK(a.zeta_source == ZetaSource::CriticalPoints);
@@ -68,8 +69,7 @@ TEST_CASE("a genus the two analyses disagree on, with no referee, is a failed ch
 TEST_CASE("an open combinatorial surface leaves the critical points' failures standing", "[morse][settle]") {
   MorseAnalysis a = passing_points(1, 1, 1);
   a.failures.push_back("the Euler identity fails");
-  a.combinatorial = closed_surface(1, 12);
-  settle_topology(a);
+  a = settled(a, closed_surface(1, 12));
   REQUIRE(a.failures.size() == 2);
   CHECK(a.failures[1] == "the combinatorial surface is not closed (12 boundary edges)");
   CHECK(a.zeta_source == ZetaSource::CriticalPoints);
@@ -91,9 +91,7 @@ TEST_CASE("a combinatorial surface with area far from every sample is a failed c
     c->topology.counted = 1;
     c->topology.far_area = far_area;
     c->topology.far_at = Eigen::Vector3d(1, 2, 3);
-    a.combinatorial = c;
-    settle_topology(a);
-    return a;
+    return settled(a, c);
   };
   const MorseAnalysis far = settle_with_far_area(12.0);
   REQUIRE(far.failures.size() == 2);
