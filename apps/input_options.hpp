@@ -23,7 +23,7 @@ namespace mlslice {
 // 2 x spacing keeps the topology of every clean fixture and 1.5 x does not; with noise of
 // 0.25-1 % of the model size, 3 x spacing keeps it on all of them and 2 x on few; on the
 // corpus's clean CAD parts, whose sharp edges raise the spread, 3 x measured better than
-// 2 x on seven of nine.
+// 2 x on five of the seven it raises, worse on one.
 constexpr double kAutoHFactor = 2.0;
 constexpr double kNoisyHFactor = 3.0;
 constexpr double kFitThreshold = 0.1;
