@@ -18,4 +18,13 @@ struct PixelGrid {
 std::vector<std::uint8_t> rasterize_even_odd(const std::vector<std::vector<Eigen::Vector2d>>& polygons,
                                              const PixelGrid& grid);
 
+// The exact fraction of each pixel's area inside the polygons under the even-odd rule (0..1,
+// row-major, top row first): anti-aliased resin layers. Each edge adds the area to its right
+// in every row it crosses (integrated in closed form, no supersampling); a row's prefix sum
+// is the winding number averaged over the pixel, folded to even-odd (a triangle wave of
+// period 2), which is exact wherever no two edges meet inside one pixel, whatever the
+// polygons' orientations. Polygons may reach beyond the grid; what lies outside is cut off.
+std::vector<float> rasterize_coverage(const std::vector<std::vector<Eigen::Vector2d>>& polygons,
+                                      const PixelGrid& grid);
+
 }  // namespace mlslice
