@@ -252,9 +252,10 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // the contour. Those boundary contours replace the marched ones near them. Tried after
   // the sample seeds, because a noisy smooth saddle can be a degenerate entity too, and its
   // boundary was found up to 4 δ away in height.
-  auto use_region_boundaries = [&](std::vector<Contour>& cs, std::vector<std::string>& notes) {
+  auto use_region_boundaries = [&](std::vector<Contour>& cs, std::vector<std::string>& notes, bool extrema_only) {
     for (const CriticalPoint& e : ents) {
       if (!e.degenerate) continue;
+      if (extrema_only && e.type != CriticalType::Min && e.type != CriticalType::Max) continue;
       const bool in_above = e.height < zs && zs < e.boundary_above_height;
       const bool in_below = e.boundary_below_height < zs && zs < e.height;
       if (!in_above && !in_below) continue;
@@ -280,6 +281,19 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
                       " at z = " + std::to_string(e.height) + ", its boundary is used as the contour");
     }
   };
+  // Next to a flat face (a degenerate min or max) its boundary is the contour before any
+  // other recovery: there the plane meets the MLS surface where it rounds the face's edge,
+  // and seeds from the samples or a nearby plane march that rounding, or the face's
+  // wobble, not the face's outline (measured: the box with a hole's first and last resin
+  // layers, 0.05 mm from its faces, had the right count and IoU 0.006 against
+  // PrusaSlicer's).
+  std::vector<Contour> by_face;
+  std::vector<std::string> face_notes;
+  auto flat_face_recovers = [&]() {
+    by_face = contours;
+    use_region_boundaries(by_face, face_notes, true);
+    return !face_notes.empty() && static_cast<int>(by_face.size()) == layer.zeta;
+  };
   if (comb && static_cast<int>(contours.size()) != layer.zeta) {
     // Recovery: seeds all along every loop. Seeds from the samples or nearby planes are
     // not tried: the loops are where the zero set is, so what they do not find is the
@@ -298,6 +312,14 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     layer.warnings.push_back(w.str());
     contours = std::move(again);
     layer.open_pieces = open;
+  } else if (static_cast<int>(contours.size()) != layer.zeta && flat_face_recovers()) {
+    layer.status = LayerStatus::Recovered;
+    std::ostringstream w;
+    w << "z = " << z << ": " << contours.size() << " contour(s) from the Reeb graph's seeds, ζ = " << layer.zeta
+      << "; recovered with the flat face's boundary";
+    for (std::string& n : face_notes) layer.warnings.push_back(std::move(n));
+    layer.warnings.push_back(w.str());
+    contours = std::move(by_face);
   } else if (static_cast<int>(contours.size()) != layer.zeta) {
     // Recovery: seeds from every sample near the plane, nearest first.
     const PointCloud& cloud = surface.cloud();
@@ -318,7 +340,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     w << "z = " << z << ": " << contours.size() << " contour(s) from the Reeb graph's seeds, ζ = " << layer.zeta;
     std::vector<Contour> with_regions = again;
     std::vector<std::string> notes;
-    use_region_boundaries(with_regions, notes);
+    use_region_boundaries(with_regions, notes, false);
     if (static_cast<int>(again.size()) == layer.zeta) {
       layer.status = LayerStatus::Recovered;
       w << "; recovered with seeds from the samples";
