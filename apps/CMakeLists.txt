@@ -10,8 +10,10 @@ add_executable(mlslice
   command_sample.cpp
   fdm_options.cpp
   input_options.cpp
+  output_names.cpp
   profile.cpp
   progress.cpp
+  resin_options.cpp
   timer.cpp
 )
 target_link_libraries(mlslice PRIVATE mlslice_core mlslice_io mlslice_toolpath Boost::program_options

@@ -1,6 +1,9 @@
 // mlslice slice: topologically checked layers as CLI (contours or hatches), SLC, SVG, G-code, PNG (folder/zip)
 // and toolpath SVG previews, one input (-o) or a batch (--output-dir, --jobs); JSON reports; exit 0-3.
 #include <atomic>
+#include <cctype>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,18 +13,23 @@
 #include "apps/command_line.hpp"
 #include "apps/fdm_options.hpp"
 #include "apps/input_options.hpp"
+#include "apps/output_names.hpp"
 #include "apps/progress.hpp"
+#include "apps/resin_options.hpp"
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
 #include "core/parallel_for.hpp"
+#include "core/sample_parts.hpp"
 #include "core/slicer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 #include "io/number_text.hpp"
+#include "io/render_thumbnail.hpp"
 #include "io/sha256.hpp"
 #include "io/write_gcode.hpp"
 #include "io/write_layers.hpp"
 #include "io/write_png_layers.hpp"
+#include "io/write_sl1.hpp"
 #include "io/write_toolpath_svg.hpp"
 #include "toolpath/hatching.hpp"
 #include "toolpath/layer_regions.hpp"
@@ -56,6 +64,56 @@ void make_folder(const std::string& folder, const std::string& option) {
   if (!std::filesystem::is_directory(folder))
     throw InputError(folder + ": cannot create the " + option + " folder" +
                      (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
+}
+
+// config.ini's fileCreationTimestamp: SOURCE_DATE_EPOCH when set (reproducible runs, the
+// convention of reproducible builds), else now; UTC.
+std::string archive_timestamp() {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long v = std::strtoll(epoch, &end, 10);
+    if (end == epoch || *end != '\0' || v < 0)
+      throw InputError(std::string("SOURCE_DATE_EPOCH: '") + epoch + "', expected seconds since 1970");
+    t = static_cast<std::time_t>(v);
+  }
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d at %H:%M:%S UTC", &utc);
+  return buf;
+}
+
+// G-code objects: every separate part of the cloud (its samples' parts, neighbours within
+// kSamplePartsRadius h) is one, named <input stem>_<k> in Klipper's alphabet
+// ([A-Za-z0-9_]); each island takes the part of the sample nearest to its outline.
+std::vector<std::string> label_objects(std::vector<FdmLayerInput>& fl, const std::vector<Layer>& layers,
+                                       const MlsSurface& surface, const Eigen::Vector2d& shift,
+                                       const std::string& file) {
+  const std::vector<std::uint32_t> part = label_sample_parts(surface, kSamplePartsRadius * surface.h());
+  std::uint32_t parts = 0;
+  for (std::uint32_t p : part) parts = std::max(parts, p + 1);
+  for (std::size_t k = 0; k < fl.size(); ++k)
+    for (const ExPolygon& island : fl[k].region) {
+      const Eigen::Vector2d q = island.outer.front() - shift;  // back to the cloud's frame
+      fl[k].island_object.push_back(nearest_sample_part(surface, part, {q.x(), q.y(), layers[k].z_sliced}));
+    }
+  std::string stem = std::filesystem::path(file).stem().string();
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+  std::vector<std::string> names;
+  for (std::uint32_t p = 0; p < parts; ++p) names.push_back(stem + "_" + std::to_string(p + 1));
+  return names;
+}
+
+// The resin archive: the layers on the display, thumbnails of the part, the archive.
+ResinSummary write_resin_archive(const std::string& path, const std::vector<Layer>& layers, const BoundingBox& part,
+                                 const ResinOptions& resin, unsigned threads) {
+  const std::vector<ResinLayer> shown = resin_layers(layers, part, resin, path);
+  std::vector<RgbaImage> thumbnails;
+  for (const auto& [w, h] : {std::pair{400, 400}, std::pair{800, 480}})  // PrusaSlicer's SL1 profiles' sizes
+    thumbnails.push_back({w, h, render_thumbnail(layers, w, h)});
+  return write_sl1(path, shown, resin.printer, resin.job, thumbnails, {}, threads);
 }
 
 void write_report(const std::string& path, const PreparedInput& in, const MorseAnalysis& a,
@@ -121,6 +179,7 @@ int run_slice(const Args& args) {
   InputOptions input;
   std::string planes, report, cli_format = "ascii", output_dir, output_name = "{stem}.{ext}", progress;
   std::vector<std::string> files, outputs, formats;
+  std::string filename_format;
   unsigned jobs = 1;
   bool quiet = false;
   double layer_height = 0.1, chord_tol = 0.005, cli_units = 1.0;
@@ -128,11 +187,15 @@ int run_slice(const Args& args) {
   bool strict = false, stamp = false, no_bias_correction = false;
   po::options_description options("Options");
   options.add_options()("input", po::value(&files)->required(), "point clouds (.ply .xyz .pwn .off)")(
-      "output,o", po::value(&outputs), "layer file: .cli, .slc, .svg or .gcode (repeat for several; one input)")(
+      "output,o", po::value(&outputs),
+      "layer file: .cli, .slc, .svg, .gcode, .sl1 or .sl1s (repeat for several; one input)")(
       "output-dir", po::value(&output_dir), "batch: write every input's outputs into DIR")(
       "output-name", po::value(&output_name)->default_value("{stem}.{ext}"),
       "batch: file name pattern ({stem}: input name without extension, {ext}: format)")(
-      "output-format,f", po::value(&formats), "batch: cli, slc, svg or gcode (repeat for several)")(
+      "output-format,f", po::value(&formats), "batch: cli, slc, svg, gcode, sl1 or sl1s (repeat for several)")(
+      "output-filename-format", po::value(&filename_format),
+      "batch: PrusaSlicer's file name format ([input_filename_base], {layer_height}, any setting), "
+      "instead of --output-name")(
       "jobs", po::value(&jobs)->default_value(1), "batch: inputs sliced at the same time")(
       "quiet,q", po::bool_switch(&quiet), "print errors only (and no progress)")(
       "progress", po::value(&progress)->default_value("auto"),
@@ -180,6 +243,8 @@ int run_slice(const Args& args) {
       "png-layers", po::value(&png_dir_shared), "write one 8-bit PNG per layer and a manifest into this folder, or into one zip if it ends in .zip (resin/DLP)")(
       "pixel-size", po::value(&pixel_size)->default_value(0.05), "mm per pixel of --png-layers");
   options.add(sls);
+  ResinOptions resin;
+  options.add(resin_options_description(resin));
   po::positional_options_description positional;
   positional.add("input", -1);
   po::variables_map vm;
@@ -206,34 +271,31 @@ int run_slice(const Args& args) {
     job_outputs.push_back(outputs);
   } else {
     if (output_dir.empty() || formats.empty())
-      throw InputError("expected -o FILE, or --output-dir DIR with -f FORMAT (cli, slc, svg, gcode)");
+      throw InputError("expected -o FILE, or --output-dir DIR with -f FORMAT (cli, slc, svg, gcode, sl1, sl1s)");
     for (const std::string& f : formats)
-      if (f != "cli" && f != "slc" && f != "svg" && f != "gcode")
-        throw InputError("-f: unknown format '" + f + "', expected cli, slc, svg or gcode");
+      if (f != "cli" && f != "slc" && f != "svg" && f != "gcode" && f != "sl1" && f != "sl1s")
+        throw InputError("-f: unknown format '" + f + "', expected cli, slc, svg, gcode, sl1 or sl1s");
     if (output_name.find("{ext}") == std::string::npos && formats.size() > 1)
       throw InputError("--output-name: '" + output_name + "' has no {ext}, so the formats would overwrite each other");
-    make_folder(output_dir, "--output-dir");
     for (const std::string& in : files) {
       std::vector<std::string> outs;
-      for (const std::string& f : formats) {
-        std::string name = output_name;
-        for (const auto& [key, value] :
-             {std::pair<std::string, std::string>{"{stem}", std::filesystem::path(in).stem().string()}, {"{ext}", f}})
-          for (std::size_t at; (at = name.find(key)) != std::string::npos;) name.replace(at, key.size(), value);
-        outs.push_back((std::filesystem::path(output_dir) / name).string());
-      }
+      for (const std::string& f : formats)
+        outs.push_back((std::filesystem::path(output_dir) / expand_output_name(output_name, in, f)).string());
       job_outputs.push_back(outs);
     }
   }
   if (!(jobs >= 1)) throw InputError("--jobs: expected 1 or more");
-  bool gcode = false;
+  bool gcode = false, resin_archive = false;
   for (const auto& outs : job_outputs)
     for (const std::string& o : outs) {
       const std::string ext = std::filesystem::path(o).extension().string();
-      if (ext != ".cli" && ext != ".slc" && ext != ".svg" && ext != ".gcode")
-        throw InputError(o + ": unknown layer format '" + ext + "', expected .cli, .slc, .svg or .gcode");
+      if (ext != ".cli" && ext != ".slc" && ext != ".svg" && ext != ".gcode" && ext != ".sl1" && ext != ".sl1s")
+        throw InputError(o + ": unknown layer format '" + ext + "', expected .cli, .slc, .svg, .gcode, .sl1 or .sl1s");
       gcode |= ext == ".gcode";
+      resin_archive |= ext == ".sl1" || ext == ".sl1s";
     }
+  if (gcode && resin_archive)
+    throw InputError("-o: G-code and a resin archive have different layers; slice them in two runs");
   const bool batch = outputs.empty();
   Progress meter(parse_progress_mode(progress, quiet));
   std::vector<double> explicit_planes;
@@ -260,14 +322,23 @@ int run_slice(const Args& args) {
     finish_fdm_options(fdm, layer_height);
     fdm.gcode.version = MLSLICE_VERSION;
   }
+  if (resin_archive) {
+    if (!explicit_planes.empty())
+      throw InputError("--planes: not with a resin archive, whose layers follow --layer-height");
+    finish_resin_options(resin, vm, layer_height);
+    resin.job.version = MLSLICE_VERSION;
+    resin.job.timestamp = archive_timestamp();
+  }
   // Every setting that shapes the output, defaults included (as PrusaSlicer writes them);
   // not the run's own (threads, files), so that the bytes do not depend on them.
   std::vector<std::pair<std::string, std::string>> settings;
   {
+    const po::options_description resin_only = resin_options_description(resin);
     for (const auto& [name, value] : vm) {
+      if (!resin_archive && resin_only.find_nothrow(name, false)) continue;  // not this print's
       if (name == "input" || name == "output" || name == "load" || name == "help" || name == "threads" ||
           name == "report" || name == "stamp" || name == "preview-layers" || name == "png-layers" ||
-          name == "output-dir" || name == "output-name" || name == "jobs" || name == "quiet" || name == "save" ||
+          name == "output-dir" || name == "output-name" || name == "output-filename-format" || name == "jobs" || name == "quiet" || name == "save" ||
           name == "progress")
         continue;
       std::ostringstream v;
@@ -286,8 +357,35 @@ int run_slice(const Args& args) {
         continue;
       settings.emplace_back(name, v.str());
     }
+    if (resin_archive) {  // the values in effect: the preset's where no option gave one
+      for (auto& [name, value] : settings)
+        if (name == "layer-height") value = shortest(resin.job.layer_height);
+      settings.erase(std::remove_if(settings.begin(), settings.end(),
+                                    [&](const auto& kv) { return resin_only.find_nothrow(kv.first, false); }),
+                     settings.end());
+      const ResinJob& j = resin.job;
+      const Settings effective = {{"printer-model", resin.printer.printer_model},
+                                  {"exposure-time", shortest(j.exposure_time)},
+                                  {"initial-exposure-time", shortest(j.initial_exposure_time)},
+                                  {"faded-layers", std::to_string(j.faded_layers)},
+                                  {"initial-layer-height", shortest(j.initial_layer_height)},
+                                  {"gamma-correction", shortest(resin.printer.gamma_correction)},
+                                  {"elefant-foot-compensation", shortest(resin.printer.elefant_foot_compensation)}};
+      settings.insert(settings.end(), effective.begin(), effective.end());
+      std::sort(settings.begin(), settings.end());
+    }
     fdm.gcode.settings = settings;
   }
+  if (!filename_format.empty()) {  // the names need the settings: made now
+    if (!batch) throw InputError("--output-filename-format: names batch outputs (--output-dir -f); -o names the file");
+    const Settings& values = settings;
+    for (std::size_t k = 0; k < files.size(); ++k)
+      for (std::size_t i = 0; i < formats.size(); ++i)
+        job_outputs[k][i] = (std::filesystem::path(output_dir) /
+                             expand_output_filename_format(filename_format, files[k], formats[i], values))
+                                .string();
+  }
+  if (batch) make_folder(output_dir, "--output-dir");  // once every name is known to be good
   if (!save_profile.empty()) {
     AtomicFile f(save_profile);
     f.stream() << "# mlslice " << MLSLICE_VERSION << ": the settings of a run (mlslice slice --load this file)\n";
@@ -339,8 +437,12 @@ int run_slice(const Args& args) {
     }
     double zmin = 0, zmax = 0;
     if (!a.entities.entities.empty()) {
-      zmin = a.entities.entities.front().height;
-      zmax = a.entities.entities.back().height;
+      // The surface's lowest and highest critical points, within the samples' heights: a
+      // stray sheet of the MLS zero set beyond every sample (seen 12 mm under the chamfered
+      // block, docs/real-parts.md) is not part of the print.
+      const BoundingBox samples = bounding_box(in.cloud.points);
+      zmin = std::max(a.entities.entities.front().height, samples.min.z());
+      zmax = std::min(a.entities.entities.back().height, samples.max.z());
     }
     const double z0 = vm.count("z-origin") ? z_origin : zmin;
     // G-code: a first layer of --first-layer-height, then --layer-height; each plane at the
@@ -356,6 +458,8 @@ int run_slice(const Args& args) {
         print_height.push_back(hk);
         bottom += hk;
       }
+    } else if (resin_archive) {
+      heights = resin_plane_heights(z0, zmax, resin.job);
     } else {
       heights = !explicit_planes.empty() ? explicit_planes : layer_heights(zmin, zmax, layer_height, z0);
     }
@@ -392,6 +496,7 @@ int run_slice(const Args& args) {
     co.stamp = stamp;
     std::vector<PrintLayer> print;
     GcodeSummary gsum;
+    ResinSummary rsum;
     if (gcode) {
       // Placement: the part's lowest point at z = 0, its bounding box centred on --center.
       const BoundingBox b = layers_bounds(layers);
@@ -416,8 +521,11 @@ int run_slice(const Args& args) {
       for (std::size_t k = 0; k < layers.size(); ++k) {
         LayerRegions r = layer_regions(layers[k], fdm.toolpath.extrusion_width, shift);
         slivers += r.slivers_dropped;
-        fl[k] = {print_top[k], print_height[k], std::move(r.regions)};
+        fl[k] = {print_top[k], print_height[k], std::move(r.regions), {}};
       }
+      if (fdm.gcode.label_objects)
+        fdm.gcode.object_names = label_objects(fl, layers, *in.surface, shift, file);
+      for (const auto& [w, h] : fdm.thumbnail_sizes) fdm.gcode.thumbnails.push_back({w, h, render_thumbnail(layers, w, h)});
       FdmStats stats;
       meter.update(job, "toolpaths");
       print = plan_fdm_toolpaths(fl, fdm.toolpath, &stats);
@@ -462,6 +570,8 @@ int run_slice(const Args& args) {
         write_slc(o, layers, explicit_planes.empty() ? layer_height : 0.0);
       else if (ext == ".gcode")
         gsum = write_gcode_file(o, print, fdm.gcode);
+      else if (ext == ".sl1" || ext == ".sl1s")
+        rsum = write_resin_archive(o, layers, bounding_box(in.cloud.points), resin, threads);
       else if (!preview.empty())
         write_toolpath_svg(o, print, preview);
       else
@@ -475,6 +585,11 @@ int run_slice(const Args& args) {
     if (gcode)
       out << "G-code: " << gsum.layers << " layers, filament " << std::fixed << std::setprecision(2) << gsum.filament_mm
           << " mm (" << gsum.filament_cm3 << " cm3), estimated printing time " << format_duration(gsum.time_s) << "\n";
+    if (resin_archive)
+      out << resin.printer.printer_model << " archive: " << layers.size() << " layers of " << std::defaultfloat
+          << resin.job.layer_height << " mm (" << rsum.fast_layers << " fast, " << rsum.slow_layers
+          << " slow tilt), resin " << std::fixed << std::setprecision(2) << rsum.used_material_ml
+          << " ml, estimated printing time " << format_duration(rsum.print_time_s) << "\n";
     return 0;
   };
 

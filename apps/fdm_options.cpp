@@ -1,5 +1,7 @@
 #include "apps/fdm_options.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +10,18 @@
 namespace mlslice {
 
 namespace po = boost::program_options;
+
+namespace {
+
+// PrusaSlicer's machine-limit keys (without "machine_"), in the order of MachineLimits.
+constexpr const char* kMachineLimitKeys[] = {
+    "max-acceleration-extruding", "max-acceleration-retracting", "max-acceleration-travel", "max-acceleration-x",
+    "max-acceleration-y",         "max-acceleration-z",          "max-acceleration-e",      "max-feedrate-x",
+    "max-feedrate-y",             "max-feedrate-z",              "max-feedrate-e",          "max-jerk-x",
+    "max-jerk-y",                 "max-jerk-z",                  "max-jerk-e",              "min-extruding-rate",
+    "min-travel-rate"};
+
+}  // namespace
 
 po::options_description fdm_options_description(FdmOptions& o) {
   po::options_description d("FDM options (G-code output; PrusaSlicer's names)");
@@ -50,7 +64,21 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "end-gcode", po::value(&o.end_gcode_file), "end template file")(
       "bed-shape", po::value(&o.bed_shape)->default_value("0x0,200x0,200x200,0x200"), "bed corners, mm")(
       "center", po::value(&o.center), "X,Y of the part on the bed (default: the bed's centre)")(
-      "preview-layers", po::value(&o.preview_layers), "layers (1-based: 1,5,10 or all) for the .svg preview");
+      "preview-layers", po::value(&o.preview_layers), "layers (1-based: 1,5,10 or all) for the .svg preview")(
+      "thumbnails", po::value(&o.thumbnails), "PNG previews in the G-code header, WxH,WxH (e.g. 16x16,220x124)")(
+      "gcode-label-objects", po::bool_switch(&g.label_objects),
+      "label each separate part as an object (M486 / Klipper EXCLUDE_OBJECT) so a host can cancel it")(
+      "cooling", po::value(&g.cooling.cooling)->default_value(true)->implicit_value(true),
+      "slow down layers shorter than the time below (--cooling=0: off)")(
+      "slowdown-below-layer-time", po::value(&g.cooling.slowdown_below_layer_time)->default_value(5.0),
+      "s: a faster layer is slowed down")(
+      "min-print-speed", po::value(&g.cooling.min_print_speed)->default_value(10.0), "mm/s: the slowest it gets");
+  // Machine limits: PrusaSlicer's keys, "normal,silent" values (the normal one is used).
+  o.machine_limits.clear();
+  for (const char* key : kMachineLimitKeys) o.machine_limits.emplace_back(key, "");
+  for (auto& [key, value] : o.machine_limits)
+    d.add_options()(("machine-" + key).c_str(), po::value(&value),
+                    "machine limit (mm/s, mm/s²; PrusaSlicer's default if not given)");
   return d;
 }
 
@@ -79,6 +107,44 @@ std::string read_file(const std::string& option, const std::string& path) {
 
 void require_positive(const char* name, double v) {
   if (!(v > 0)) throw InputError(std::string("--") + name + ": expected a positive number, got " + std::to_string(v));
+}
+
+// "16x16,220x124" (PrusaSlicer's `thumbnails`; sizes 1 to 1024 pixels a side).
+std::vector<std::pair<int, int>> parse_thumbnail_sizes(const std::string& text) {
+  std::vector<std::pair<int, int>> sizes;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    item.erase(std::remove(item.begin(), item.end(), ' '), item.end());
+    const auto x = item.find('x');
+    const double w = x == std::string::npos ? 0 : parse_number("thumbnails", item.substr(0, x));
+    const double h = x == std::string::npos ? 0 : parse_number("thumbnails", item.substr(x + 1));
+    if (!(w >= 1 && w <= 1024 && h >= 1 && h <= 1024 && w == std::floor(w) && h == std::floor(h)))
+      throw InputError("--thumbnails: '" + item + "', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)");
+    sizes.emplace_back(static_cast<int>(w), static_cast<int>(h));
+  }
+  return sizes;
+}
+
+// The normal-mode value of each machine limit given; the others keep PrusaSlicer's default.
+void finish_machine_limits(FdmOptions& o) {
+  MachineLimits& m = o.gcode.limits;
+  double* fields[] = {&m.max_acceleration_extruding, &m.max_acceleration_retracting, &m.max_acceleration_travel,
+                      &m.max_acceleration_x,         &m.max_acceleration_y,          &m.max_acceleration_z,
+                      &m.max_acceleration_e,         &m.max_feedrate_x,              &m.max_feedrate_y,
+                      &m.max_feedrate_z,             &m.max_feedrate_e,              &m.max_jerk_x,
+                      &m.max_jerk_y,                 &m.max_jerk_z,                  &m.max_jerk_e,
+                      &m.min_extruding_rate,         &m.min_travel_rate};
+  static_assert(sizeof fields / sizeof fields[0] == sizeof kMachineLimitKeys / sizeof kMachineLimitKeys[0]);
+  for (std::size_t i = 0; i < o.machine_limits.size(); ++i) {
+    const auto& [key, value] = o.machine_limits[i];
+    if (value.empty()) continue;
+    const std::string normal = value.substr(0, value.find(','));
+    *fields[i] = parse_number("machine-" + key, normal);
+    if (*fields[i] < 0) throw InputError("--machine-" + key + ": expected 0 or more, got '" + value + "'");
+  }
+  // Marlin (legacy) has no travel acceleration of its own: PrusaSlicer times travels with
+  // the extruding one.
+  if (o.gcode.flavor == GcodeFlavor::Marlin) m.max_acceleration_travel = m.max_acceleration_extruding;
 }
 
 }  // namespace
@@ -142,6 +208,10 @@ void finish_fdm_options(FdmOptions& o, double layer_height) {
     o.center_x = parse_number("center", o.center.substr(0, c));
     o.center_y = parse_number("center", o.center.substr(c + 1));
   }
+  finish_machine_limits(o);
+  o.thumbnail_sizes = parse_thumbnail_sizes(o.thumbnails);
+  if (g.cooling.slowdown_below_layer_time < 0 || !(g.cooling.min_print_speed > 0))
+    throw InputError("--slowdown-below-layer-time: expected 0 or more s, --min-print-speed: a positive mm/s");
   if (!o.start_gcode_file.empty()) g.start_gcode = read_file("start-gcode", o.start_gcode_file);
   if (!o.end_gcode_file.empty()) g.end_gcode = read_file("end-gcode", o.end_gcode_file);
 }

@@ -3,6 +3,8 @@
 // that a user can carry settings over (also from an INI profile: --load).
 #include <boost/program_options.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/write_gcode.hpp"
 #include "toolpath/fdm_toolpaths.hpp"
@@ -21,7 +23,12 @@ struct FdmOptions {
   std::string bed_shape = "0x0,200x0,200x200,0x200";
   std::string center;          // "X,Y"; default the bed's centre
   std::string preview_layers;  // "1,5,10" or "all"
+  std::string thumbnails;      // "16x16,220x124" (PrusaSlicer's `thumbnails`)
+  // PrusaSlicer's machine limits as it writes them ("1250,1250": normal, silent mode; the
+  // first is used), by key without the machine_ prefix; empty: PrusaSlicer's default.
+  std::vector<std::pair<std::string, std::string>> machine_limits;
   // Filled by finish():
+  std::vector<std::pair<int, int>> thumbnail_sizes;
   double bed_min_x = 0, bed_min_y = 0, bed_max_x = 200, bed_max_y = 200;
   double center_x = 100, center_y = 100;
 };

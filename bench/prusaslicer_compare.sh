@@ -20,7 +20,11 @@ build/bin/mlslice sample "$shape" -n "$points" -o "$base.ply" --mesh "$base.stl"
 settings=(--layer-height 0.3 --first-layer-height 0.25 --perimeters 2 --fill-density 15%
           --fill-pattern rectilinear --fill-angle 45 --top-solid-layers 3 --bottom-solid-layers 3
           --skirts 1 --skirt-distance 6 --nozzle-diameter 0.4 --filament-diameter 1.75
-          --extrusion-multiplier 1 --temperature 210 --bed-temperature 60 --center 100,100)
+          --extrusion-multiplier 1 --temperature 210 --bed-temperature 60 --center 100,100
+          --gcode-flavor marlin --travel-speed 130 --perimeter-speed 45 --external-perimeter-speed 25
+          --infill-speed 80 --solid-infill-speed 20 --top-solid-infill-speed 15 --first-layer-speed 30
+          --retract-length 0.8 --retract-speed 35 --retract-before-travel 2
+          --cooling --slowdown-below-layer-time 5 --min-print-speed 10)
 prusa_width=(--extrusion-width 0.45 --first-layer-extrusion-width 0.45 --perimeter-extrusion-width 0.45
              --external-perimeter-extrusion-width 0.45 --infill-extrusion-width 0.45
              --solid-infill-extrusion-width 0.45 --top-infill-extrusion-width 0.45)
@@ -32,10 +36,12 @@ t1=$(now)
 build/bin/mlslice slice "$base.ply" -o "$base.mlslice.gcode" "${settings[@]}" --extrusion-width 0.45 2>/dev/null
 t2=$(now)
 report() {  # file name time
-  local layers filament
+  local layers filament estimate
   layers=$(grep -c '^;LAYER_CHANGE' "$1")
   filament=$(grep '^; filament used \[mm\]' "$1" | head -1 | sed 's/.*= //')
-  printf '%-12s layers %4d  filament %9.2f mm  time %6.2f s\n' "$2" "$layers" "$filament" "$3"
+  estimate=$(grep '^; estimated printing time (normal mode)' "$1" | head -1 | sed 's/.*= //')
+  printf '%-12s layers %4d  filament %9.2f mm  estimated print %-10s slicing %6.2f s\n' "$2" "$layers" \
+    "$filament" "$estimate" "$3"
 }
 report "$base.prusa.gcode" PrusaSlicer "$(awk "BEGIN {print $t1 - $t0}")"
 report "$base.mlslice.gcode" mlslice "$(awk "BEGIN {print $t2 - $t1}")"

@@ -7,6 +7,7 @@ add_library(mlslice_core
   combinatorial_surface.cpp
   combinatorial_topology.cpp
   contour_march.cpp
+  convex_hull.cpp
   critical_entities.cpp
   critical_points.cpp
   height_function.cpp

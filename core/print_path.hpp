@@ -20,6 +20,7 @@ struct ExtrusionPath {
   // The travel to this path's first point leaves the part (crosses a boundary of the
   // layer's region): the writer retracts (and lifts) before it.
   bool travel_leaves_part = true;
+  int object = -1;  // the separate part it belongs to (G-code object labels); -1: none (the skirt)
 };
 
 struct PrintLayer {

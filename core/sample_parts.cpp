@@ -2,9 +2,13 @@
 
 #include "core/union_find.hpp"
 
+#include <cmath>
+
 namespace mlslice {
 
-std::size_t count_sample_parts(const MlsSurface& surface, double radius) {
+namespace {
+
+UnionFind join_neighbours(const MlsSurface& surface, double radius) {
   const PointCloud& cloud = surface.cloud();
   UnionFind parts(cloud.size());
   std::vector<std::uint32_t> nb;
@@ -14,7 +18,38 @@ std::size_t count_sample_parts(const MlsSurface& surface, double radius) {
     for (std::uint32_t j : nb)
       if (j > i && (cloud.points[j] - cloud.points[i]).squaredNorm() <= r2) parts.join(i, j);
   }
-  return parts.sets();
+  return parts;
+}
+
+}  // namespace
+
+std::size_t count_sample_parts(const MlsSurface& surface, double radius) {
+  return join_neighbours(surface, radius).sets();
+}
+
+std::vector<std::uint32_t> label_sample_parts(const MlsSurface& surface, double radius) {
+  UnionFind parts = join_neighbours(surface, radius);
+  const std::size_t n = surface.cloud().size();
+  std::vector<std::uint32_t> label(n), of_root(n, UINT32_MAX);
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t& l = of_root[parts.find(i)];
+    if (l == UINT32_MAX) l = next++;
+    label[i] = l;
+  }
+  return label;
+}
+
+int nearest_sample_part(const MlsSurface& surface, const std::vector<std::uint32_t>& labels,
+                        const Eigen::Vector3d& x) {
+  std::vector<std::uint32_t> nb;
+  surface.neighbours(x, nb);
+  int best = -1;
+  double best_d = INFINITY;
+  for (std::uint32_t j : nb)
+    if (const double d = (surface.cloud().points[j] - x).squaredNorm(); d < best_d)
+      best_d = d, best = static_cast<int>(labels[j]);
+  return best;
 }
 
 }  // namespace mlslice

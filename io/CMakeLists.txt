@@ -6,6 +6,9 @@ find_package(CGAL REQUIRED)
 add_library(mlslice_io
   atomic_file.cpp
   cgal_kd_tree_index.cpp
+  encode_png.cpp
+  gcode_cooling.cpp
+  gcode_time_estimate.cpp
   json_writer.cpp
   layer_file_stats.cpp
   number_text.cpp
@@ -14,6 +17,7 @@ add_library(mlslice_io
   point_format.cpp
   read_layers.cpp
   read_point_cloud.cpp
+  render_thumbnail.cpp
   sha256.cpp
   write_gcode.cpp
   write_graph_ply.cpp
@@ -22,6 +26,7 @@ add_library(mlslice_io
   text_records.cpp
   write_png_layers.cpp
   write_point_cloud.cpp
+  write_sl1.cpp
   write_stl.cpp
   write_zip.cpp
 )

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/convex_hull.hpp"
 #include "io/atomic_file.hpp"
+#include "io/encode_png.hpp"
 
 namespace mlslice {
 
@@ -132,87 +134,312 @@ double role_speed(PathRole r, const GcodeSettings& g) {
   return g.perimeter_speed;
 }
 
-// Tracks position, E and feed rate; writes moves and adds up time and filament.
-class Writer {
- public:
-  Writer(std::ostream& out, const GcodeSettings& g) : out_(out), g_(g) {}
+// One line of the program: a command or comment as it is, or a move whose feed rate the
+// cooling may still lower (written once the times are known).
+struct Line {
+  std::string text;  // a command or comment, without its newline; empty for a move
+  bool move = false;
+  Eigen::Vector3d to{0, 0, 0};
+  bool has_xy = false, has_z = false;
+  double de = 0.0;    // filament, mm
+  double feed = 0.0;  // mm/s
+  bool extrusion = false;  // slowed by the cooling
+  bool reset_e = false;    // G92 E0 (absolute E restarts)
+  bool progress = false;   // M73 P<percent> R<minutes left>, from the times before it
+};
 
-  void feed(double mm_s) {
-    const double f = mm_s * 60.0;
-    if (f != f_) {
-      out_ << " F" << num(f, 0);
-      f_ = f;
-    }
+// Lays the print out as lines: travels with retraction and lift, extrusions, layer
+// changes; tracks the nozzle and the filament pushed.
+class Planner {
+ public:
+  explicit Planner(const GcodeSettings& g) : g_(g) {}
+
+  void text(std::string t) {
+    Line l;
+    l.text = std::move(t);
+    lines_.push_back(std::move(l));
+  }
+  void progress() {
+    Line l;
+    l.progress = true;
+    lines_.push_back(l);
   }
 
   void travel(const Eigen::Vector2d& to, bool leaves_part) {
     const double len = (to - pos_).norm();
     if (len < 1e-9) return;
     const bool retract = leaves_part && len > g_.retract_before_travel && g_.retract_length > 0;
-    if (retract) retract_filament();
+    if (retract) filament_move(-g_.retract_length);
     const bool lift = retract && g_.retract_lift > 0;
-    if (lift) move_z(z_ + g_.retract_lift, g_.travel_speed);
-    out_ << "G1 X" << num(to.x(), 3) << " Y" << num(to.y(), 3);
-    feed(g_.travel_speed);
-    out_ << "\n";
-    time_ += len / g_.travel_speed;
+    if (lift) z_move(z_ + g_.retract_lift);
+    Line l;
+    l.move = l.has_xy = true;
+    l.to = {to.x(), to.y(), z_};
+    l.feed = g_.travel_speed;
+    lines_.push_back(l);
     pos_ = to;
-    if (lift) move_z(z_, g_.travel_speed);
-    if (retract) unretract();
+    if (lift) z_move(z_);
+    if (retract) filament_move(g_.retract_length);
   }
 
   void extrude_to(const Eigen::Vector2d& to, double e_per_mm, double speed) {
     const double len = (to - pos_).norm();
     if (len < 1e-9) return;
-    const double de = len * e_per_mm;
-    e_ += de;
-    filament_ += de;
-    out_ << "G1 X" << num(to.x(), 3) << " Y" << num(to.y(), 3) << " E" << num(g_.relative_e ? de : e_, 5);
-    feed(speed);
-    out_ << "\n";
-    time_ += len / speed;
+    Line l;
+    l.move = l.has_xy = l.extrusion = true;
+    l.to = {to.x(), to.y(), z_};
+    l.de = len * e_per_mm;
+    l.feed = speed;
+    filament_ += l.de;
+    lines_.push_back(l);
     pos_ = to;
   }
 
   void layer_z(double z) {
     z_ = z;
-    move_z(z, g_.travel_speed);
+    z_move(z);
     if (!g_.relative_e) {
-      out_ << "G92 E0\n";
-      e_ = 0.0;
+      Line l;
+      l.text = "G92 E0";
+      l.reset_e = true;
+      lines_.push_back(l);
     }
   }
 
-  double filament() const { return filament_; }
-  double time() const { return time_; }
   void set_position(const Eigen::Vector2d& p) { pos_ = p; }
+  double filament() const { return filament_; }
+  std::vector<Line>& lines() { return lines_; }
 
  private:
-  void move_z(double z, double speed) {
-    out_ << "G1 Z" << num(z, 3);
-    feed(speed);
-    out_ << "\n";
+  void z_move(double z) {
+    Line l;
+    l.move = l.has_z = true;
+    l.to = {pos_.x(), pos_.y(), z};
+    l.feed = g_.travel_speed;
+    lines_.push_back(l);
   }
-  void retract_filament() {
-    e_ -= g_.retract_length;
-    out_ << "G1 E" << num(g_.relative_e ? -g_.retract_length : e_, 5);
-    feed(g_.retract_speed);
-    out_ << "\n";
-    time_ += g_.retract_length / g_.retract_speed;
-  }
-  void unretract() {
-    e_ += g_.retract_length;
-    out_ << "G1 E" << num(g_.relative_e ? g_.retract_length : e_, 5);
-    feed(g_.retract_speed);
-    out_ << "\n";
-    time_ += g_.retract_length / g_.retract_speed;
+  void filament_move(double de) {
+    Line l;
+    l.move = true;
+    l.to = {pos_.x(), pos_.y(), z_};
+    l.de = de;
+    l.feed = g_.retract_speed;
+    lines_.push_back(l);
   }
 
-  std::ostream& out_;
   const GcodeSettings& g_;
+  std::vector<Line> lines_;
   Eigen::Vector2d pos_{0, 0};
-  double z_ = 0.0, e_ = 0.0, f_ = -1.0, filament_ = 0.0, time_ = 0.0;
+  double z_ = 0.0, filament_ = 0.0;
 };
+
+// The moves of lines [begin, end) as the time model takes them, from `from`.
+std::vector<PlannedMove> planned_moves(const std::vector<Line>& lines, std::size_t begin, std::size_t end,
+                                       Eigen::Vector3d& from) {
+  std::vector<PlannedMove> moves;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Line& l = lines[i];
+    PlannedMove m;
+    if (l.move) {
+      m.dx = l.to.x() - from.x(), m.dy = l.to.y() - from.y(), m.dz = l.to.z() - from.z();
+      m.de = l.de;
+      m.feedrate = l.feed;
+      from = l.to;
+    }
+    moves.push_back(m);  // a text line is a move of zero length: no time, no junction break
+  }
+  return moves;
+}
+
+// Cooling and times: each layer [bounds[k], bounds[k+1]) is slowed down if it is too
+// fast; returns every line's time (s) and counts the slowed layers.
+std::vector<double> time_lines(std::vector<Line>& lines, const std::vector<std::size_t>& bounds,
+                               const GcodeSettings& g, std::size_t& slowed) {
+  Eigen::Vector3d from(0, 0, 0);
+  std::vector<PlannedMove> all = planned_moves(lines, 0, bounds.front(), from);
+  for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
+    std::vector<PlannedMove> layer = planned_moves(lines, bounds[k], bounds[k + 1], from);
+    std::vector<bool> extrusion(layer.size());
+    for (std::size_t i = 0; i < layer.size(); ++i) extrusion[i] = lines[bounds[k] + i].extrusion;
+    const std::vector<PlannedMove> before = layer;
+    slow_down_layer(layer, extrusion, g.cooling, g.limits);
+    bool any = false;
+    for (std::size_t i = 0; i < layer.size(); ++i) {
+      lines[bounds[k] + i].feed = layer[i].feedrate;
+      any |= layer[i].feedrate != before[i].feedrate;
+    }
+    slowed += any;
+    all.insert(all.end(), layer.begin(), layer.end());
+  }
+  const std::vector<PlannedMove> tail = planned_moves(lines, bounds.back(), lines.size(), from);
+  all.insert(all.end(), tail.begin(), tail.end());
+  return estimate_move_times(all, g.limits);  // the whole print planned at once: junctions between layers too
+}
+
+// Standard base64 (RFC 4648) of PNG bytes.
+std::string base64(const std::string& bytes) {
+  static const char* const kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      v = (v << 8) | (k < n ? static_cast<std::uint8_t>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+// The characters a thumbnail line carries after "; " (PrusaSlicer's width).
+constexpr std::size_t kBase64Line = 78;
+
+void write_thumbnails(std::ostream& out, const std::vector<RgbaImage>& thumbnails) {
+  for (const RgbaImage& t : thumbnails) {
+    std::ostringstream png;
+    encode_png(png, t.pixels, t.width, t.height, "thumbnail", PngColour::Rgba);
+    const std::string text = base64(png.str());
+    out << "\n;\n; thumbnail begin " << t.width << "x" << t.height << " " << text.size() << "\n";
+    for (std::size_t i = 0; i < text.size(); i += kBase64Line) out << "; " << text.substr(i, kBase64Line) << "\n";
+    out << "; thumbnail end\n;\n";
+  }
+  if (!thumbnails.empty()) out << "\n";
+}
+
+}  // namespace
+
+GcodeSummary write_gcode_file(const std::string& path, const std::vector<PrintLayer>& layers,
+                              const GcodeSettings& settings) {
+  AtomicFile file(path);
+  const GcodeSummary s = write_gcode(file.stream(), layers, settings);
+  file.commit();
+  return s;
+}
+
+namespace {
+
+// Klipper's object definitions: each object's name, the centre of its outline's bounding
+// box and its outline (the convex hull of every path point it has), in the header.
+void write_object_definitions(std::ostream& out, const std::vector<PrintLayer>& layers, const GcodeSettings& g) {
+  std::vector<std::vector<Eigen::Vector2d>> points(g.object_names.size());
+  for (const PrintLayer& l : layers)
+    for (const ExtrusionPath& p : l.paths)
+      if (p.object >= 0 && static_cast<std::size_t>(p.object) < points.size())
+        points[p.object].insert(points[p.object].end(), p.points.begin(), p.points.end());
+  for (std::size_t o = 0; o < points.size(); ++o) {
+    const std::vector<Eigen::Vector2d> hull = convex_hull(points[o]);
+    if (hull.empty()) continue;
+    Eigen::Vector2d lo = hull.front(), hi = hull.front();
+    for (const auto& q : hull) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    out << "EXCLUDE_OBJECT_DEFINE NAME=" << g.object_names[o] << " CENTER=" << num(0.5 * (lo.x() + hi.x()), 3) << ","
+        << num(0.5 * (lo.y() + hi.y()), 3) << " POLYGON=[";
+    for (std::size_t i = 0; i < hull.size(); ++i)
+      out << (i ? "," : "") << "[" << num(hull[i].x(), 3) << "," << num(hull[i].y(), 3) << "]";
+    out << "]\n";
+  }
+}
+
+void open_object(Planner& p, const GcodeSettings& g, int object) {
+  const std::string& name = g.object_names[object];
+  if (g.flavor == GcodeFlavor::Klipper) {
+    p.text("EXCLUDE_OBJECT_START NAME=" + name);
+  } else {
+    p.text("; printing object " + name);
+    p.text("M486 S" + std::to_string(object));
+  }
+}
+
+void close_object(Planner& p, const GcodeSettings& g, int object) {
+  const std::string& name = g.object_names[object];
+  if (g.flavor == GcodeFlavor::Klipper) {
+    p.text("EXCLUDE_OBJECT_END NAME=" + name);
+  } else {
+    p.text("; stop printing object " + name);
+    p.text("M486 S-1");
+  }
+}
+
+// A template's lines as text lines of the program.
+void template_lines(Planner& p, const std::string& text) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) p.text(line);
+}
+
+// The layers' paths as program lines; returns where each layer starts (and, last, where
+// the lines after the layers start).
+std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& layers, const GcodeSettings& g) {
+  std::vector<std::size_t> bounds;
+  const bool labels = g.label_objects && !g.object_names.empty();
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const PrintLayer& l = layers[k];
+    bounds.push_back(p.lines().size());
+    p.text(";LAYER_CHANGE");
+    p.text(";Z:" + num(l.z, 3));
+    p.text(";HEIGHT:" + num(l.height, 3));
+    if (g.flavor == GcodeFlavor::Klipper) p.text("SET_PRINT_STATS_INFO CURRENT_LAYER=" + std::to_string(k + 1));
+    p.progress();
+    p.layer_z(l.z);
+    if (k == 1 && g.fan_speed > 0) p.text("M106 S" + num(std::min(100.0, g.fan_speed) * 2.55, 0) + " ; fan on");
+    int object = -1;
+    for (const ExtrusionPath& path : l.paths) {
+      if (path.points.size() < 2) continue;
+      const int next = labels && path.object >= 0 && static_cast<std::size_t>(path.object) < g.object_names.size()
+                           ? path.object
+                           : -1;
+      if (next != object) {
+        if (object >= 0) close_object(p, g, object);
+        if (next >= 0) open_object(p, g, next);
+        object = next;
+      }
+      p.text(";TYPE:" + std::string(to_string(path.role)));
+      p.text(";WIDTH:" + num(path.width, 3));
+      const double epm = extrusion_per_mm(path.width, l.height, g.filament_diameter, g.extrusion_multiplier);
+      const double speed = k == 0 ? std::min(g.first_layer_speed, role_speed(path.role, g)) : role_speed(path.role, g);
+      p.travel(path.points.front(), path.travel_leaves_part);
+      for (std::size_t i = 1; i < path.points.size(); ++i) p.extrude_to(path.points[i], epm, speed);
+      if (path.closed) p.extrude_to(path.points.front(), epm, speed);
+    }
+    if (object >= 0) close_object(p, g, object);
+  }
+  bounds.push_back(p.lines().size());
+  return bounds;
+}
+
+// M73 P<percent done> R<minutes left> from `done` of `total` seconds (PrusaSlicer's rounding).
+std::string progress_line(double done, double total) {
+  const int percent = total > 0 ? static_cast<int>(std::floor(100.0 * done / total)) : 100;
+  const int minutes = static_cast<int>((std::max(0.0, total - done) + 0.5) / 60.0);
+  return "M73 P" + std::to_string(std::clamp(percent, 0, 100)) + " R" + std::to_string(minutes);
+}
+
+// Writes the lines: moves with their feed rates (F only where it changes), E absolute or
+// relative, progress from the times.
+void write_lines(std::ostream& out, const std::vector<Line>& lines, const std::vector<double>& times, double total,
+                 const GcodeSettings& g) {
+  double done = 0.0, e = 0.0, f = -1.0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const Line& l = lines[i];
+    if (l.progress) {
+      out << progress_line(done, total) << "\n";
+    } else if (!l.move) {
+      if (l.reset_e) e = 0.0;
+      out << l.text << "\n";
+    } else {
+      out << "G1";
+      if (l.has_xy) out << " X" << num(l.to.x(), 3) << " Y" << num(l.to.y(), 3);
+      if (l.has_z) out << " Z" << num(l.to.z(), 3);
+      if (l.de != 0.0) {
+        e += l.de;
+        out << " E" << num(g.relative_e ? l.de : e, 5);
+      }
+      if (l.feed * 60.0 != f) {
+        f = l.feed * 60.0;
+        out << " F" << num(f, 0);
+      }
+      out << "\n";
+    }
+    done += times[i];
+  }
+}
 
 }  // namespace
 
@@ -234,57 +461,56 @@ GcodeSummary write_gcode(std::ostream& out, const std::vector<PrintLayer>& layer
   const std::string start = expand_template(g.start_gcode.empty() ? kDefaultStartGcode : g.start_gcode, values);
   const std::string end = expand_template(g.end_gcode.empty() ? kDefaultEndGcode : g.end_gcode, values);
 
+  // The program first (the times decide the cooling and the progress), then the file.
+  Planner p(g);
+  template_lines(p, start);
+  if (g.relative_e) p.text("M83");
+  p.text("G92 E0");
+  p.set_position({100.0, 3.0});  // where the default start template leaves the nozzle
+  const std::vector<std::size_t> bounds = plan_layers(p, layers, g);
+  p.progress();
+  template_lines(p, end);
+  GcodeSummary sum;
+  std::vector<Line>& lines = p.lines();
+  const std::vector<double> times = time_lines(lines, bounds, g, sum.slowed_layers);
+  for (double t : times) sum.time_s += t;
+
   out << "; generated by mlslice " << g.version << "\n";
+  write_thumbnails(out, g.thumbnails);
   out << "; flavor: " << to_string(g.flavor) << "\n";
   out << "; extrusion model: rounded rectangle (PrusaSlicer), A = h * (w - h * (1 - pi/4))\n";
-  out << "; time estimate: constant feed rates, acceleration ignored\n";
+  out << "; time estimate: PrusaSlicer's planner model (acceleration, jerk), start and end templates not timed\n";
   for (const auto& [k, v] : g.settings) out << "; " << k << " = " << v << "\n";
   out << "G21 ; millimetres\nG90 ; absolute XYZ\n" << (g.relative_e ? "M83 ; relative E\n" : "M82 ; absolute E\n");
   out << "G92 E0\n";
   if (g.flavor == GcodeFlavor::Klipper) out << "SET_PRINT_STATS_INFO TOTAL_LAYER=" << layers.size() << "\n";
-  if (g.fan_speed > 0) out << "M107 ; fan off for the first layer\n";
-  out << start;
-  if (g.relative_e) out << "M83\n";
-  out << "G92 E0\n";
-
-  Writer w(out, g);
-  w.set_position({100.0, 3.0});  // where the default start template leaves the nozzle
-  GcodeSummary sum;
-  sum.filament_mm = 0.0;
-  for (std::size_t k = 0; k < layers.size(); ++k) {
-    const PrintLayer& l = layers[k];
-    out << ";LAYER_CHANGE\n;Z:" << num(l.z, 3) << "\n;HEIGHT:" << num(l.height, 3) << "\n";
-    if (g.flavor == GcodeFlavor::Klipper) out << "SET_PRINT_STATS_INFO CURRENT_LAYER=" << (k + 1) << "\n";
-    if (g.flavor == GcodeFlavor::Marlin) out << "M73 P" << (100 * k / layers.size()) << "\n";  // progress
-    w.layer_z(l.z);
-    if (k == 1 && g.fan_speed > 0) out << "M106 S" << num(std::min(100.0, g.fan_speed) * 2.55, 0) << " ; fan on\n";
-    for (const ExtrusionPath& p : l.paths) {
-      if (p.points.size() < 2) continue;
-      out << ";TYPE:" << to_string(p.role) << "\n;WIDTH:" << num(p.width, 3) << "\n";
-      const double epm = extrusion_per_mm(p.width, l.height, g.filament_diameter, g.extrusion_multiplier);
-      const double speed = k == 0 ? std::min(g.first_layer_speed, role_speed(p.role, g)) : role_speed(p.role, g);
-      w.travel(p.points.front(), p.travel_leaves_part);
-      for (std::size_t i = 1; i < p.points.size(); ++i) w.extrude_to(p.points[i], epm, speed);
-      if (p.closed) w.extrude_to(p.points.front(), epm, speed);
-    }
+  if (g.label_objects && !g.object_names.empty()) {
+    if (g.flavor == GcodeFlavor::Klipper)
+      write_object_definitions(out, layers, g);
+    else
+      out << "M486 T" << g.object_names.size() << "\n";
   }
-  out << end;
+  out << progress_line(0.0, sum.time_s) << "\n";
+  if (g.fan_speed > 0) out << "M107 ; fan off for the first layer\n";
+  write_lines(out, lines, times, sum.time_s, g);
+
   sum.layers = layers.size();
-  sum.filament_mm = w.filament();
-  sum.filament_cm3 = w.filament() * kPi * g.filament_diameter * g.filament_diameter / 4.0 / 1000.0;
-  sum.time_s = w.time();
+  sum.filament_mm = p.filament();
+  sum.filament_cm3 = p.filament() * kPi * g.filament_diameter * g.filament_diameter / 4.0 / 1000.0;
   out << "; filament used [mm] = " << num(sum.filament_mm, 2) << "\n";
   out << "; filament used [cm3] = " << num(sum.filament_cm3, 2) << "\n";
   out << "; estimated printing time (normal mode) = " << format_duration(sum.time_s) << "\n";
   return sum;
 }
 
-GcodeSummary write_gcode_file(const std::string& path, const std::vector<PrintLayer>& layers,
-                              const GcodeSettings& settings) {
-  AtomicFile file(path);
-  const GcodeSummary s = write_gcode(file.stream(), layers, settings);
-  file.commit();
-  return s;
+MachineLimits prusaslicer_default_limits() {
+  MachineLimits m;
+  m.max_feedrate_x = m.max_feedrate_y = 500, m.max_feedrate_z = 12, m.max_feedrate_e = 120;
+  m.max_acceleration_x = m.max_acceleration_y = 9000, m.max_acceleration_z = 500, m.max_acceleration_e = 10000;
+  m.max_acceleration_extruding = m.max_acceleration_retracting = m.max_acceleration_travel = 1500;
+  m.max_jerk_x = m.max_jerk_y = 10, m.max_jerk_z = 0.2, m.max_jerk_e = 2.5;
+  m.min_extruding_rate = m.min_travel_rate = 0;
+  return m;
 }
 
 }  // namespace mlslice

@@ -8,12 +8,20 @@
 #include <vector>
 
 #include "core/print_path.hpp"
+#include "io/gcode_cooling.hpp"
+#include "io/gcode_time_estimate.hpp"
+#include "io/render_thumbnail.hpp"
 
 namespace mlslice {
 
 enum class GcodeFlavor { Marlin, RepRap, Klipper };
 GcodeFlavor parse_gcode_flavor(const std::string& name);  // throws std::invalid_argument
 const char* to_string(GcodeFlavor f);
+
+// PrusaSlicer 2.5's built-in machine limits, normal mode (feed rates x, y 500, z 12,
+// e 120 mm/s; accelerations x, y 9000, z 500, e 10000, extruding, retracting and travel
+// 1500 mm/s²; jerk x, y 10, z 0.2, e 2.5 mm/s).
+MachineLimits prusaslicer_default_limits();
 
 struct GcodeSettings {
   GcodeFlavor flavor = GcodeFlavor::Marlin;
@@ -32,6 +40,18 @@ struct GcodeSettings {
   double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
   double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders
   std::string start_gcode, end_gcode;   // templates; empty: the defaults below
+  // The time model (footer, M73 progress, cooling). Defaults: PrusaSlicer's built-in
+  // machine limits (normal mode), which it uses for a printer profile that sets none.
+  MachineLimits limits = prusaslicer_default_limits();
+  CoolingSettings cooling;
+  // PNG thumbnails in the header as PrusaSlicer writes them (`; thumbnail begin W x H LEN`,
+  // base64 lines of 78 characters), for printer screens and print hosts.
+  std::vector<RgbaImage> thumbnails;
+  // Object labels (PrusaSlicer's gcode_label_objects): ExtrusionPath::object indexes
+  // object_names. Marlin and RepRap: "; printing object" comments and M486; Klipper:
+  // EXCLUDE_OBJECT_DEFINE in the header, EXCLUDE_OBJECT_START / _END around each object.
+  bool label_objects = false;
+  std::vector<std::string> object_names;
   // Written as "; key = value" comments in the header.
   std::vector<std::pair<std::string, std::string>> settings;
   std::string version = "0.1.0";
@@ -51,8 +71,8 @@ double extrusion_per_mm(double width, double height, double filament_diameter, d
 struct GcodeSummary {
   double filament_mm = 0.0;  // net filament pushed (retractions cancel)
   double filament_cm3 = 0.0;
-  double time_s = 0.0;  // constant feed rates, acceleration ignored
-  std::size_t layers = 0;
+  double time_s = 0.0;  // the planner model: acceleration, jerk, cooling slow-down
+  std::size_t layers = 0, slowed_layers = 0;  // slowed: by the cooling rule
 };
 
 std::string format_duration(double seconds);  // "1h 2m 3s", PrusaSlicer's words

@@ -1,7 +1,5 @@
 #include "io/write_png_layers.hpp"
 
-#include <png.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,49 +8,11 @@
 
 #include "core/input_error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/encode_png.hpp"
 #include "io/json_writer.hpp"
 #include "io/write_zip.hpp"
 
 namespace mlslice {
-
-namespace {
-
-void write_to_stream(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::ostream*>(png_get_io_ptr(png));
-  out->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
-}
-
-void flush_stream(png_structp png) { static_cast<std::ostream*>(png_get_io_ptr(png))->flush(); }
-
-}  // namespace
-
-void encode_png(std::ostream& out, const std::vector<std::uint8_t>& pixels, int width, int height,
-                const std::string& what) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, nullptr);
-    throw InputError(what + ": cannot start the PNG encoder");
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw InputError(what + ": the PNG encoder failed");
-  }
-  png_set_write_fn(png, &out, write_to_stream, flush_stream);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_GRAY,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int row = 0; row < height; ++row)
-    png_write_row(png, const_cast<png_bytep>(pixels.data() + static_cast<std::size_t>(row) * width));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-}
-
-void write_png(const std::string& path, const std::vector<std::uint8_t>& pixels, int width, int height) {
-  AtomicFile file(path);
-  encode_png(file.stream(), pixels, width, height, path);
-  file.commit();
-}
 
 namespace {
 

@@ -1,6 +1,6 @@
 #pragma once
 // One 8-bit greyscale PNG per layer (solid white, even-odd fill) for resin/DLP printers,
-// encoded with libpng, and a manifest.json beside them: in a folder, or in one zip.
+// encoded with libpng (io/encode_png.hpp), and a manifest.json beside them: in a folder, or in one zip.
 #include <ostream>
 #include <string>
 #include <vector>
@@ -9,14 +9,6 @@
 #include "core/slicer.hpp"
 
 namespace mlslice {
-
-// Encodes one image (row-major, top row first) as an 8-bit greyscale PNG; `what` names it in
-// errors.
-void encode_png(std::ostream& out, const std::vector<std::uint8_t>& pixels, int width, int height,
-                const std::string& what);
-
-// Writes one image as an 8-bit greyscale PNG, atomically.
-void write_png(const std::string& path, const std::vector<std::uint8_t>& pixels, int width, int height);
 
 // TARGET/layer_00001.png ... (one per layer, the same grid for all) and
 // TARGET/manifest.json (pixel size, grid, and each layer's z and file); a TARGET ending in

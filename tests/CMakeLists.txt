@@ -14,22 +14,23 @@ add_executable(mlslice_core_tests
   core/analytic_mesh_test.cpp
   core/analytic_shape_test.cpp
   core/bias_correction_test.cpp
+  core/combinatorial_topology_test.cpp
   core/contour_march_test.cpp
+  core/convex_hull_test.cpp
   core/critical_entities_test.cpp
   core/mls_evaluate_test.cpp
   core/mls_kernel_test.cpp
   core/mls_projection_test.cpp
+  core/morse_analysis_test.cpp
   core/noise_estimate_test.cpp
-  core/surface_fit_test.cpp
   core/open_boundary_test.cpp
   core/polygon_crossing_test.cpp
   core/rasterize_test.cpp
-  core/combinatorial_topology_test.cpp
-  core/morse_analysis_test.cpp
   core/reeb_graph_test.cpp
   core/saddle_contours_test.cpp
   core/slicer_test.cpp
   core/spatial_sort_test.cpp
+  core/surface_fit_test.cpp
   core/uniform_grid_index_test.cpp
   core/validate_cloud_test.cpp
 )
@@ -40,6 +41,7 @@ catch_discover_tests(mlslice_core_tests TEST_PREFIX "core: " EXTRA_ARGS ${catch_
 add_executable(mlslice_io_tests
   io/atomic_file_test.cpp
   io/cgal_kd_tree_index_test.cpp
+  io/gcode_time_estimate_test.cpp
   io/json_writer_test.cpp
   io/point_cloud_normals_test.cpp
   io/read_point_cloud_test.cpp
@@ -72,6 +74,7 @@ add_executable(mlslice_cli_tests
   apps/cli_commands_test.cpp
   apps/cli_corpus_test.cpp
   apps/cli_gcode_test.cpp
+  apps/cli_sl1_test.cpp
   apps/cli_sls_test.cpp
   support/run_command.cpp
 )

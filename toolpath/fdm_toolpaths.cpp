@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/convex_hull.hpp"
 #include "core/parallel_for.hpp"
 #include "toolpath/path_order.hpp"
 #include "toolpath/perimeters.hpp"
@@ -14,29 +15,6 @@
 namespace mlslice {
 
 namespace {
-
-// Convex hull (Andrew's monotone chain), counter-clockwise.
-Polygon convex_hull(std::vector<Eigen::Vector2d> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (pts.size() < 3) return pts;
-  Polygon h(2 * pts.size());
-  std::size_t k = 0;
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-  };
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 void add_fill(std::vector<ExtrusionPath>& out, const ExPolygons& area, PathRole role, const InfillParams& params,
               double width) {
@@ -164,19 +142,25 @@ std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& lay
       order_nearest_next(skirt, position);
       pl.paths.insert(pl.paths.end(), skirt.begin(), skirt.end());
     }
-    // Islands nearest-next by their outer boundary's nearest vertex.
+    // Islands nearest-next by their outer boundary's nearest vertex; once an object is
+    // started, its islands come first.
+    const std::vector<int>& object = layers[k].island_object;
+    auto object_of = [&](std::size_t i) { return i < object.size() ? object[i] : -1; };
     std::vector<bool> done(region.size(), false);
+    int current = -1;
     for (std::size_t n = 0; n < region.size(); ++n) {
-      std::size_t best = 0;
+      std::size_t best = region.size();
       double best_d = INFINITY;
-      for (std::size_t i = 0; i < region.size(); ++i) {
-        if (done[i]) continue;
-        for (const auto& p : region[i].outer) {
-          const double d = (p - position).squaredNorm();
-          if (d < best_d) best_d = d, best = i;
+      for (int pass = 0; pass < 2 && best == region.size(); ++pass)  // the current object, then any
+        for (std::size_t i = 0; i < region.size(); ++i) {
+          if (done[i] || (pass == 0 && (current < 0 || object_of(i) != current))) continue;
+          for (const auto& p : region[i].outer) {
+            const double d = (p - position).squaredNorm();
+            if (d < best_d) best_d = d, best = i;
+          }
         }
-      }
       done[best] = true;
+      current = object_of(best);
       std::vector<ExtrusionPath> paths =
           island_paths(region[best], masks[k], static_cast<int>(k), s, rear, position, pl, thin[k]);
       // Travels inside the island need no retraction; the first one arrives from outside.
@@ -185,6 +169,7 @@ std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& lay
         if (i == 0) continue;
         paths[i].travel_leaves_part = !segment_inside(island, path_end(paths[i - 1]), paths[i].points.front());
       }
+      for (ExtrusionPath& path : paths) path.object = current;
       pl.paths.insert(pl.paths.end(), paths.begin(), paths.end());
     }
   });

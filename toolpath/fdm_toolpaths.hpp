@@ -28,6 +28,10 @@ struct FdmLayerInput {
   double z = 0.0;       // top of the layer on the bed
   double height = 0.2;  // thickness
   ExPolygons region;    // in bed coordinates
+  // The object (separate part) of each island of `region`, for G-code object labels; empty:
+  // none. A layer prints its objects one after the other (each object's islands
+  // nearest-next), so that each object is one block of the layer's G-code.
+  std::vector<int> island_object;
 };
 
 struct FdmStats {

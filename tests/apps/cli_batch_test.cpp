@@ -110,9 +110,42 @@ TEST_CASE("batch usage errors", "[cli][batch][bad]") {
   r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("in/bad.xyz/sub"), "-f", "cli"});
   CHECK(r.err == "error: " + d.file("in/bad.xyz/sub") + ": cannot create the --output-dir folder (Not a directory)\n");
   r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("in"), "-f", "stl"});
-  CHECK(r.err == "error: -f: unknown format 'stl', expected cli, slc, svg or gcode\n");
+  CHECK(r.err == "error: -f: unknown format 'stl', expected cli, slc, svg, gcode, sl1 or sl1s\n");
   r = run_mlslice({"slice", d.file("in/a.ply")});
-  CHECK(r.err == "error: expected -o FILE, or --output-dir DIR with -f FORMAT (cli, slc, svg, gcode)\n");
+  CHECK(r.err == "error: expected -o FILE, or --output-dir DIR with -f FORMAT (cli, slc, svg, gcode, sl1, sl1s)\n");
+  // PrusaSlicer's output_filename_format: placeholders it cannot replace are errors.
+  r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("o"), "-f", "cli", "--output-filename-format",
+                   "{nozle}.gcode"});
+  CHECK(r.err == "error: --output-filename-format: unknown placeholder '{nozle}'; known: input_filename_base, "
+                 "input_filename and the run's settings (--save lists them)\n");
+  r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("o"), "-f", "cli", "--output-filename-format",
+                   "{if layer_height > 0.1}x{endif}"});
+  CHECK(r.err == "error: --output-filename-format: '{if layer_height > 0.1}' is an expression; only placeholders "
+                 "of one key are replaced here ({layer_height}, [input_filename_base] ...)\n");
+  r = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("o"), "-f", "cli", "--output-filename-format",
+                   "[input_filename_base"});
+  CHECK(r.err == "error: --output-filename-format: '[input_filename_base' has no closing ']'\n");
+  r = run_mlslice({"slice", d.file("in/a.ply"), "-o", d.file("a.cli"), "--output-filename-format", "x.cli"});
+  CHECK(r.err == "error: --output-filename-format: names batch outputs (--output-dir -f); -o names the file\n");
+  CHECK(!fs::exists(d.file("o")));
+}
+
+TEST_CASE("batch names from PrusaSlicer's output_filename_format", "[cli][batch]") {
+  TempDir d;
+  make_inputs(d);
+  const auto r = run_mlslice({"slice", d.file("in/a.ply"), d.file("in/b.ply"), "--output-dir", d.file("out"), "-f",
+                              "gcode", "-f", "cli", "--layer-height", "0.3", "--fill-density", "15%",
+                              "--output-filename-format", "{input_filename_base}_{layer_height}mm_[fill_density].gcode"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  // The format's extension is each -f format's.
+  for (const char* name : {"a_0.3mm_15%.gcode", "a_0.3mm_15%.cli", "b_0.3mm_15%.gcode", "b_0.3mm_15%.cli"})
+    CHECK(fs::file_size(d.file(std::string("out/") + name)) > 0);
+  const auto s = run_mlslice({"slice", d.file("in/a.ply"), "--output-dir", d.file("sla"), "-f", "sl1",
+                              "--output-filename-format", "{input_filename_base}_{printer_model}_{exposure_time}s"});
+  CAPTURE(s.err);
+  REQUIRE(s.status == 0);
+  CHECK(fs::file_size(d.file("sla/a_SL1_7.5s.sl1")) > 0);
 }
 
 TEST_CASE("a signal while an output is being written removes its temporary and ends the run", "[cli][batch][signal]") {

@@ -296,6 +296,6 @@ TEST_CASE("slice refuses a bad output format and writes nothing", "[cli][slice]"
   const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
   const auto r = run_mlslice({"slice", example, "-o", d.file("a.stl")});
   CHECK(r.status == 1);
-  CHECK(r.err == "error: " + d.file("a.stl") + ": unknown layer format '.stl', expected .cli, .slc, .svg or .gcode\n");
+  CHECK(r.err == "error: " + d.file("a.stl") + ": unknown layer format '.stl', expected .cli, .slc, .svg, .gcode, .sl1 or .sl1s\n");
   CHECK(d.entries().empty());
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/report_lines.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -13,20 +14,7 @@ namespace {
 
 void spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-// "key v1 v2 ..." lines of check_gcode.py.
-std::vector<std::string> field(const std::string& report, const std::string& key) {
-  std::istringstream in(report);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream l(line);
-    std::string k;
-    l >> k;
-    if (k != key) continue;
-    std::vector<std::string> v;
-    for (std::string x; l >> x;) v.push_back(x);
-    return v;
-  }
-  return {};
-}
+std::vector<std::string> field(const std::string& report, const std::string& key) { return report_field(report, key); }
 
 }  // namespace
 
@@ -212,4 +200,98 @@ TEST_CASE("G-code placement: the part's bounding box is centred on --center", "[
   // 12), which is the sharp-edge accuracy defect docs/slicing.md describes.
   CHECK(hi_x - lo_x == Approx(30.0 - width).margin(1.0));
   CHECK(hi_y - lo_y == Approx(24.0 - width).margin(1.0));
+}
+
+namespace {
+
+// Two boxes 40 mm apart in one cloud: two separate parts.
+void two_boxes(const TempDir& d, const std::string& path) {
+  REQUIRE(run_mlslice({"sample", "box", "-n", "8000", "-o", d.file("box.xyz")}).status == 0);
+  std::ifstream in(d.file("box.xyz"));
+  std::ofstream out(path);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
+  for (int copy = 0; copy < 2; ++copy)
+    for (const std::string& row : rows) {
+      std::istringstream r(row);
+      double v[6];
+      for (double& x : v) r >> x;
+      out.precision(17);
+      out << v[0] + 40.0 * copy << " " << v[1] << " " << v[2] << " " << v[3] << " " << v[4] << " " << v[5] << "\n";
+    }
+}
+
+}  // namespace
+
+TEST_CASE("G-code for print hosts: thumbnails, progress by time, objects a host can cancel", "[cli][gcode][host]") {
+  TempDir d;
+  two_boxes(d, d.file("two.xyz"));
+  for (const std::string flavor : {"marlin", "klipper"}) {
+    CAPTURE(flavor);
+    const std::string g = d.file("two-" + flavor + ".gcode");
+    const auto r = run_mlslice({"slice", d.file("two.xyz"), "-o", g, "--layer-height", "0.3", "--gcode-flavor", flavor,
+                                "--thumbnails", "16x16,220x124", "--gcode-label-objects"});
+    CAPTURE(r.err);
+    REQUIRE(r.status == 0);
+    const auto c = run_program("/usr/bin/python3", {MLSLICE_TESTS_DIR "/apps/check_gcode_host.py", g});
+    CAPTURE(c.out, c.err);
+    REQUIRE(c.status == 0);
+    // Both thumbnails decode at their sizes as RGBA (colour type 6), with the part drawn.
+    const auto thumbs = report_lines(c.out, "thumbnail");
+    REQUIRE(thumbs.size() == 2);
+    CHECK(thumbs[0][0] + "x" + thumbs[0][1] == "16x16");
+    CHECK(thumbs[1][0] + "x" + thumbs[1][1] == "220x124");
+    for (const auto& t : thumbs) {
+      CHECK(t[3] == "6");
+      CHECK(std::stoi(t[4]) > 0);
+    }
+    // M73 from P0 with the whole time left to P100 R0, P rising and R falling.
+    const auto progress = report_lines(c.out, "progress").at(0);
+    CHECK(std::stoi(progress[0]) > 40);  // one a layer (41 layers) and the last
+    CHECK(progress[1].rfind("P0R", 0) == 0);
+    CHECK(progress[1] != "P0R0");
+    CHECK(progress[2] == "P100R0");
+    CHECK(progress[3] == "yes");
+    // Two objects; every extrusion but the skirt's in one of them, inside its outline.
+    CHECK(report_lines(c.out, "objects").at(0).at(0) == "2");
+    const auto objects = report_lines(c.out, "object");
+    REQUIRE(objects.size() == 2);
+    CHECK(objects[0][0] == "two_1");
+    CHECK(objects[1][0] == "two_2");
+    for (const auto& o : objects) {
+      CHECK(std::stoi(o[1]) > 1000);
+      CHECK(o[2] == o[1]);
+    }
+    CHECK(report_lines(c.out, "outside").at(0).at(0) == "0");
+    const std::string text = slurp(g);
+    if (flavor == "marlin") {
+      CHECK(text.find("\nM486 T2\n") != std::string::npos);
+      CHECK(text.find("\n; printing object two_1\nM486 S0\n") != std::string::npos);
+      CHECK(text.find("\n; stop printing object two_2\nM486 S-1\n") != std::string::npos);
+    } else {
+      CHECK(text.find("\nEXCLUDE_OBJECT_DEFINE NAME=two_1 CENTER=") != std::string::npos);
+      CHECK(text.find("\nEXCLUDE_OBJECT_START NAME=two_2\n") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("thumbnail sizes and machine limits: bad values are one-line errors", "[cli][gcode][bad]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--thumbnails", "16x16,0x20"}, "error: --thumbnails: '0x20', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
+      {{"--thumbnails", "big"}, "error: --thumbnails: 'big', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
+      {{"--machine-max-acceleration-x", "fast"}, "error: --machine-max-acceleration-x: expected a number, got 'fast'\n"},
+      {{"--min-print-speed", "0"},
+       "error: --slowdown-below-layer-time: expected 0 or more s, --min-print-speed: a positive mm/s\n"},
+  };
+  for (const auto& [args, error] : cases) {
+    std::vector<std::string> a = {"slice", d.file("b.ply"), "-o", d.file("out.gcode")};
+    a.insert(a.end(), args.begin(), args.end());
+    const auto r = run_mlslice(a);
+    CAPTURE(args);
+    CHECK(r.status == 1);
+    CHECK(r.err == error);
+    CHECK(slurp(d.file("out.gcode")).empty());
+  }
 }

@@ -5,17 +5,27 @@
 
 using namespace mlslice;
 
-TEST_CASE("a square with a square hole has the expected pixel count within one row", "[raster]") {
-  // 10 mm square with a 4 mm hole, 0.1 mm pixels, grid offset by a third of a pixel.
-  const std::vector<std::vector<Eigen::Vector2d>> polys = {
-      {{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{3, 3}, {3, 7}, {7, 7}, {7, 3}},  // clockwise, but even-odd does not care
-  };
+namespace {
+
+// 0.1 mm pixels, 120 x 120, the grid offset from the coordinates by a third of a pixel.
+PixelGrid offset_grid() {
   PixelGrid g;
   g.pixel = 0.1;
   g.x0 = -0.533;
   g.y0 = -0.467;
   g.width = 120;
   g.height = 120;
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("a square with a square hole has the expected pixel count within one row", "[raster]") {
+  // 10 mm square with a 4 mm hole.
+  const std::vector<std::vector<Eigen::Vector2d>> polys = {
+      {{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{3, 3}, {3, 7}, {7, 7}, {7, 3}},  // clockwise, but even-odd does not care
+  };
+  const PixelGrid g = offset_grid();
   const auto img = rasterize_even_odd(polys, g);
   const std::size_t solid = static_cast<std::size_t>(std::count(img.begin(), img.end(), 255));
   const double expected = (100.0 - 16.0) / (0.1 * 0.1);             // 8400 pixels
@@ -32,12 +42,7 @@ TEST_CASE("a square with a square hole has the expected pixel count within one r
 }
 
 TEST_CASE("coverage is the exact area of each pixel inside the polygons", "[raster]") {
-  PixelGrid g;
-  g.pixel = 0.1;
-  g.x0 = -0.533;
-  g.y0 = -0.467;
-  g.width = 120;
-  g.height = 120;
+  const PixelGrid g = offset_grid();
   auto sum = [](const std::vector<float>& c) { return std::accumulate(c.begin(), c.end(), 0.0); };
   SECTION("a square with a square hole, either orientation of the hole") {
     const std::vector<Eigen::Vector2d> outer = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};

@@ -1,6 +1,7 @@
 #include "io/write_gcode.hpp"
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <sstream>
 
 using namespace mlslice;
@@ -123,4 +124,69 @@ TEST_CASE("flavors: klipper reports layers, marlin progress", "[gcode]") {
   CHECK(parse_gcode_flavor("reprap") == GcodeFlavor::RepRap);
   CHECK_THROWS_WITH(parse_gcode_flavor("sailfish"),
                     "unknown G-code flavor 'sailfish', expected marlin, reprap or klipper");
+}
+
+namespace {
+
+// The layer times implied by the M73 lines: minutes left at each layer change.
+std::vector<int> minutes_left(const std::string& g) {
+  std::vector<int> r;
+  std::istringstream in(g);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("M73 P", 0) == 0) r.push_back(std::stoi(line.substr(line.find(" R") + 2)));
+  return r;
+}
+
+// The F values of the extruding moves of layer `k` (1-based ;LAYER_CHANGE count).
+std::vector<double> extrusion_feeds(const std::string& g, int k) {
+  std::vector<double> f;
+  std::istringstream in(g);
+  int layer = 0;
+  double feed = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line == ";LAYER_CHANGE") ++layer;
+    const auto at = line.find(" F");
+    if (line.rfind("G1", 0) == 0 && at != std::string::npos) feed = std::stod(line.substr(at + 2));
+    if (layer == k && line.rfind("G1 X", 0) == 0 && line.find(" E") != std::string::npos) f.push_back(feed);
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("a short layer is slowed down to the slowdown time, not below the minimum speed", "[gcode]") {
+  GcodeSettings g;  // the 80 mm loop takes 3.2 s at 25 mm/s: under the 5 s of the cooling
+  std::ostringstream cooled, fast;
+  const GcodeSummary s = write_gcode(cooled, two_squares(), g);
+  CHECK(s.slowed_layers == 2);
+  for (double f : extrusion_feeds(cooled.str(), 2)) CHECK(f < 25.0 * 60.0);
+  g.cooling.cooling = false;
+  const GcodeSummary t = write_gcode(fast, two_squares(), g);
+  CHECK(t.slowed_layers == 0);
+  for (double f : extrusion_feeds(fast.str(), 2)) CHECK(f == 25.0 * 60.0);
+  // Slowed, the second layer takes at least its 5 s; the print's estimate grows by it.
+  CHECK(s.time_s - t.time_s > 5.0 - 80.0 / 25.0 - 1e-6);
+  // At a minimum speed of 20 mm/s the layer cannot reach 5 s: it prints at 20.
+  g.cooling.cooling = true;
+  g.cooling.min_print_speed = 20.0;
+  std::ostringstream floor;
+  write_gcode(floor, two_squares(), g);
+  for (double f : extrusion_feeds(floor.str(), 2)) CHECK(f == Approx(20.0 * 60.0));
+}
+
+TEST_CASE("the estimate counts acceleration: slower than distance over feed rate, and progress counts down", "[gcode]") {
+  GcodeSettings g;
+  g.cooling.cooling = false;
+  std::ostringstream out;
+  const GcodeSummary s = write_gcode(out, two_squares(), g);
+  // 160 mm of loops at 25 mm/s and the travels between: the corners cost time too.
+  CHECK(s.time_s > 160.0 / 25.0);
+  GcodeSettings slow = g;
+  slow.limits.max_acceleration_extruding = slow.limits.max_acceleration_travel = 100.0;
+  std::ostringstream out2;
+  CHECK(write_gcode(out2, two_squares(), slow).time_s > s.time_s);
+  const std::vector<int> left = minutes_left(out.str());
+  REQUIRE(left.size() == 4);  // the header's, one a layer, the end's
+  CHECK(left.back() == 0);
+  CHECK(std::is_sorted(left.rbegin(), left.rend()));
 }

@@ -16,7 +16,7 @@ using test::square;
 TEST_CASE("box with a hole: paths inside the part, solid bottom and top, skirt", "[toolpath][fdm]") {
   const ExPolygons ring{{square(90, 90, 20), {reversed(square(97, 97, 6))}}};
   std::vector<FdmLayerInput> in;
-  for (int k = 0; k < 12; ++k) in.push_back({0.2 * (k + 1), 0.2, ring});
+  for (int k = 0; k < 12; ++k) in.push_back({0.2 * (k + 1), 0.2, ring, {}});
   FdmToolpathSettings s;
   s.perimeters = 2;
   s.top_solid_layers = 3;
@@ -76,7 +76,7 @@ TEST_CASE("box with a hole: paths inside the part, solid bottom and top, skirt",
 TEST_CASE("toolpaths do not depend on the thread count", "[toolpath][fdm]") {
   const ExPolygons ring{{square(0, 0, 20), {reversed(square(7, 7, 6))}}};
   std::vector<FdmLayerInput> in;
-  for (int k = 0; k < 8; ++k) in.push_back({0.2 * (k + 1), 0.2, ring});
+  for (int k = 0; k < 8; ++k) in.push_back({0.2 * (k + 1), 0.2, ring, {}});
   FdmToolpathSettings one, two;
   one.threads = 1;
   two.threads = 2;

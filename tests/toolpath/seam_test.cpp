@@ -68,7 +68,7 @@ TEST_CASE("seam_vertex: each rule on an L, a hole and a circle", "[toolpath][sea
 
 TEST_CASE("aligned seams line up from layer to layer, and rear ones too along a flat back face", "[toolpath][seam]") {
   std::vector<FdmLayerInput> in;
-  for (int k = 0; k < 10; ++k) in.push_back({0.2 * (k + 1), 0.2, ExPolygons{{densify(kEll, 0.2), {}}}});
+  for (int k = 0; k < 10; ++k) in.push_back({0.2 * (k + 1), 0.2, ExPolygons{{densify(kEll, 0.2), {}}}, {}});
   FdmToolpathSettings s;
   s.skirts = 0;
   for (SeamPosition rule : {SeamPosition::Aligned, SeamPosition::Rear}) {
