@@ -66,6 +66,42 @@ void make_folder(const std::string& folder, const std::string& option) {
                      (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
 }
 
+// A loaded profile's start_gcode and end_gcode (PrusaSlicer's: the G-code itself) are the
+// templates unless --start-gcode / --end-gcode name files; its keys serve their
+// placeholders. Checked now, before any slicing: a placeholder or expression the
+// templates cannot take is an error naming the profile.
+void use_profile_templates(FdmOptions& fdm, const LoadedProfile& profile) {
+  GcodeSettings& g = fdm.gcode;
+  g.profile_values = profile.values;
+  if (fdm.start_gcode_file.empty() && !profile.start_gcode_from.empty()) g.start_gcode = profile.start_gcode;
+  if (fdm.end_gcode_file.empty() && !profile.end_gcode_from.empty()) g.end_gcode = profile.end_gcode;
+  const auto values = template_values(g, 0, 0.0);  // the print's own values are not known yet
+  const std::pair<std::string, std::string> templates[] = {
+      {g.start_gcode.empty() ? kDefaultStartGcode : g.start_gcode,
+       fdm.start_gcode_file.empty() ? profile.start_gcode_from + ": start_gcode" : fdm.start_gcode_file},
+      {g.end_gcode.empty() ? kDefaultEndGcode : g.end_gcode,
+       fdm.end_gcode_file.empty() ? profile.end_gcode_from + ": end_gcode" : fdm.end_gcode_file}};
+  for (const auto& [text, source] : templates) {
+    try {
+      expand_template(text, values);
+    } catch (const std::invalid_argument& e) {
+      throw InputError((source.rfind(": ", 0) == 0 ? "the default template" : source) + ", " + e.what());
+    }
+  }
+}
+
+// One warning naming the PrusaSlicer settings the profiles held that mlslice does not
+// implement (none: no warning).
+std::vector<std::string> ignored_settings_warning(const LoadedProfile& profile) {
+  if (profile.ignored.empty()) return {};
+  const bool programs = std::find(profile.ignored.begin(), profile.ignored.end(), "post_process") != profile.ignored.end();
+  std::string w = std::to_string(profile.ignored.size()) +
+                  " PrusaSlicer setting(s) in the profiles are not implemented and were ignored" +
+                  (programs ? " (post_process among them: a profile runs no program)" : "") + ":";
+  for (std::size_t i = 0; i < profile.ignored.size(); ++i) w += (i ? ", " : " ") + profile.ignored[i];
+  return {w};
+}
+
 // config.ini's fileCreationTimestamp: SOURCE_DATE_EPOCH when set (reproducible runs, the
 // convention of reproducible builds), else now; UTC.
 std::string archive_timestamp() {
@@ -247,6 +283,7 @@ int run_slice(const Args& args) {
   options.add(resin_options_description(resin));
   po::positional_options_description positional;
   positional.add("input", -1);
+  LoadedProfile profile;
   po::variables_map vm;
   if (!parse_command(args,
                      "mlslice slice INPUT -o OUT.cli [-o OUT.slc -o OUT.svg -o OUT.gcode] [options]\n"
@@ -256,7 +293,7 @@ int run_slice(const Args& args) {
                      "of every layer checked against ζ(z).\n\n"
                      "Exit status: 0 all done; 1 bad input or usage (in a batch, the other inputs are still\n"
                      "sliced); 2 internal error; 3 a topology check failed under --strict.",
-                     options, positional, vm))
+                     options, positional, vm, &profile))
     return 0;
   if (!(layer_height > 0)) throw InputError("--layer-height: expected a positive thickness in mm");
   if (!(chord_tol > 0)) throw InputError("--chord-tol: expected a positive length in mm");
@@ -321,11 +358,18 @@ int run_slice(const Args& args) {
       throw InputError("--planes: not with G-code output, whose layers follow --layer-height");
     finish_fdm_options(fdm, layer_height);
     fdm.gcode.version = MLSLICE_VERSION;
+    use_profile_templates(fdm, profile);
   }
   if (resin_archive) {
     if (!explicit_planes.empty())
       throw InputError("--planes: not with a resin archive, whose layers follow --layer-height");
     finish_resin_options(resin, vm, layer_height);
+    // A loaded PrusaSlicer configuration names its presets: config.ini says those names.
+    for (const auto& [key, value] : profile.values) {
+      if (key == "printer_settings_id") resin.printer.printer_settings_id = value;
+      if (key == "sla_print_settings_id") resin.job.sla_print_settings_id = value;
+      if (key == "sla_material_settings_id") resin.job.sla_material_settings_id = value;
+    }
     resin.job.version = MLSLICE_VERSION;
     resin.job.timestamp = archive_timestamp();
   }
@@ -376,6 +420,13 @@ int run_slice(const Args& args) {
     }
     fdm.gcode.settings = settings;
   }
+  // A profile's output_filename_format names batch outputs; with -o the file is named.
+  if (!batch && !filename_format.empty() &&
+      std::find(args.begin(), args.end(), "--output-filename-format") == args.end() &&
+      std::none_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("--output-filename-format=", 0) == 0; }))
+    filename_format.clear();
+  const std::vector<std::string> profile_warnings = ignored_settings_warning(profile);
+  for (const std::string& w : profile_warnings) std::cerr << "warning: " << w << "\n";
   if (!filename_format.empty()) {  // the names need the settings: made now
     if (!batch) throw InputError("--output-filename-format: names batch outputs (--output-dir -f); -o names the file");
     const Settings& values = settings;
@@ -412,7 +463,7 @@ int run_slice(const Args& args) {
       png_dir = shared.extension() == ".zip" ? (shared.parent_path() / shared.stem() / stem).string() + ".zip"
                                              : (shared / stem).string();
     }
-    std::vector<std::string> warnings_seen;  // also in the report
+    std::vector<std::string> warnings_seen = profile_warnings;  // also in the report
     auto warn = [&](const std::string& w) {
       err << "warning: " << w << "\n";
       warnings_seen.push_back(w);

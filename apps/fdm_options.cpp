@@ -163,7 +163,9 @@ void finish_fdm_options(FdmOptions& o, double layer_height) {
     t.seam_position = parse_seam_position(o.seam_position);
     g.flavor = parse_gcode_flavor(o.gcode_flavor);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string(e.what()));
+    // The value may be a loaded profile's (PrusaSlicer's gyroid, cubic ...): the command
+    // line wins over it.
+    throw InputError(std::string(e.what()) + " (an option on the command line overrides a profile's)");
   }
   require_positive("first-layer-height", o.first_layer_height);
   require_positive("extrusion-width", t.extrusion_width);

@@ -18,14 +18,16 @@ namespace po = boost::program_options;
 
 bool parse_command(const Args& args, const std::string& usage, const std::string& about,
                    po::options_description& options, const po::positional_options_description& positional,
-                   po::variables_map& vm) {
+                   po::variables_map& vm, LoadedProfile* profile) {
   options.add_options()("help,h", "show this help");
   po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
   // Profiles: a value already stored wins, so the command line first, then the last file.
   if (options.find_nothrow("load", false) && vm.count("load")) {
     const auto files = vm["load"].as<std::vector<std::string>>();
+    LoadedProfile unused;
     for (auto f = files.rbegin(); f != files.rend(); ++f)
-      po::store(po::command_line_parser(profile_tokens(*f, options)).options(options).run(), vm);
+      po::store(po::command_line_parser(profile_tokens(*f, options, profile ? *profile : unused)).options(options).run(),
+                vm);
   }
   if (vm.count("help")) {
     std::cout << "usage: " << usage << "\n\n" << about << "\n\n" << options << "\n";

@@ -1,6 +1,7 @@
 #include "io/write_gcode.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "core/convex_hull.hpp"
 #include "io/atomic_file.hpp"
 #include "io/encode_png.hpp"
+#include "io/gcode_macro.hpp"
 
 namespace mlslice {
 
@@ -58,29 +60,7 @@ const char* const kDefaultEndGcode =
     "M84 ; motors off\n";
 
 std::string expand_template(const std::string& text, const std::vector<std::pair<std::string, std::string>>& values) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size();) {
-    if (text[i] != '{') {
-      out += text[i++];
-      continue;
-    }
-    const std::size_t close = text.find('}', i);
-    if (close == std::string::npos) throw std::invalid_argument("unclosed '{' in the G-code template");
-    const std::string name = text.substr(i + 1, close - i - 1);
-    bool found = false;
-    for (const auto& [k, v] : values)
-      if (k == name) {
-        out += v;
-        found = true;
-        break;
-      }
-    if (!found) {
-      std::string known;
-      for (const auto& kv : values) known += (known.empty() ? "" : ", ") + kv.first;
-      throw std::invalid_argument("unknown placeholder {" + name + "} in the G-code template; known: " + known);
-    }
-    i = close + 1;
-  }
+  std::string out = expand_macros(text, values);
   if (!out.empty() && out.back() != '\n') out += '\n';
   return out;
 }
@@ -443,21 +423,37 @@ void write_lines(std::ostream& out, const std::vector<Line>& lines, const std::v
 
 }  // namespace
 
-GcodeSummary write_gcode(std::ostream& out, const std::vector<PrintLayer>& layers, const GcodeSettings& g) {
+std::vector<std::pair<std::string, std::string>> template_values(const GcodeSettings& g, std::size_t layer_count,
+                                                                 double max_layer_z) {
   const double prime_e = 57.0 * extrusion_per_mm(1.5 * g.nozzle_diameter, g.first_layer_height, g.filament_diameter,
                                                  g.extrusion_multiplier);
-  const std::vector<std::pair<std::string, std::string>> values = {
+  std::vector<std::pair<std::string, std::string>> values = {
       {"temperature", num(g.temperature, 1)},
+      {"first_layer_temperature", num(g.temperature, 1)},  // one temperature for the print
       {"bed_temperature", num(g.bed_temperature, 1)},
+      {"first_layer_bed_temperature", num(g.bed_temperature, 1)},
       {"first_layer_height", num(g.first_layer_height, 3)},
       {"layer_height", num(g.layer_height, 3)},
       {"nozzle_diameter", num(g.nozzle_diameter, 3)},
       {"filament_diameter", num(g.filament_diameter, 3)},
       {"bed_x", num(g.bed_x, 3)},
       {"bed_y", num(g.bed_y, 3)},
-      {"total_layer_count", std::to_string(layers.size())},
+      {"total_layer_count", std::to_string(layer_count)},
       {"prime_e", num(prime_e, 5)},
   };
+  values.insert(values.end(), g.profile_values.begin(), g.profile_values.end());  // after mlslice's: those win
+  // PrusaSlicer's placeholders of the print itself (one extruder, no wipe tower), and its
+  // defaults of the keys its profiles' templates use, where no profile gave them.
+  const std::vector<std::pair<std::string, std::string>> print = {
+      {"max_layer_z", num(max_layer_z, 3)}, {"initial_tool", "0"},  {"initial_extruder", "0"},
+      {"current_extruder", "0"},           {"has_wipe_tower", "0"}, {"has_single_extruder_multi_material_priming", "0"},
+      {"z_offset", "0"},                    {"max_print_height", "200"}};
+  values.insert(values.end(), print.begin(), print.end());
+  return values;
+}
+
+GcodeSummary write_gcode(std::ostream& out, const std::vector<PrintLayer>& layers, const GcodeSettings& g) {
+  const auto values = template_values(g, layers.size(), layers.empty() ? 0.0 : layers.back().z);
   const std::string start = expand_template(g.start_gcode.empty() ? kDefaultStartGcode : g.start_gcode, values);
   const std::string end = expand_template(g.end_gcode.empty() ? kDefaultEndGcode : g.end_gcode, values);
 

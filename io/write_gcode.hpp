@@ -40,6 +40,9 @@ struct GcodeSettings {
   double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
   double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders
   std::string start_gcode, end_gcode;   // templates; empty: the defaults below
+  // A loaded profile's keys (PrusaSlicer's names), for its templates' placeholders after
+  // mlslice's own values.
+  std::vector<std::pair<std::string, std::string>> profile_values;
   // The time model (footer, M73 progress, cooling). Defaults: PrusaSlicer's built-in
   // machine limits (normal mode), which it uses for a printer profile that sets none.
   MachineLimits limits = prusaslicer_default_limits();
@@ -61,8 +64,18 @@ struct GcodeSettings {
 extern const char* const kDefaultStartGcode;
 extern const char* const kDefaultEndGcode;
 
-// Replaces {name} with its value; an unknown name throws std::invalid_argument naming it.
+// The start or end template with PrusaSlicer's placeholders, expressions and {if} blocks
+// evaluated (io/gcode_macro.hpp), ending in a newline; throws std::invalid_argument naming
+// the line and the fault.
 std::string expand_template(const std::string& text, const std::vector<std::pair<std::string, std::string>>& values);
+
+// The values the templates see: mlslice's (temperature, first_layer_temperature,
+// bed_temperature, first_layer_bed_temperature, first_layer_height, layer_height,
+// nozzle_diameter, filament_diameter, bed_x, bed_y, total_layer_count, prime_e), then the
+// profile's, then the print's own (max_layer_z: the top layer's z, mm; initial_tool 0,
+// has_wipe_tower 0) and PrusaSlicer's defaults of z_offset (0) and max_print_height (200).
+std::vector<std::pair<std::string, std::string>> template_values(const GcodeSettings& g, std::size_t layer_count,
+                                                                 double max_layer_z);
 
 // E per mm of path: the rounded-rectangle bead of PrusaSlicer, A = h (w − h (1 − π/4)),
 // times the multiplier over the filament's cross-section.

@@ -1,6 +1,7 @@
 // mlslice slice ... -o part.gcode, run as a user runs it, and read back by an independent
 // G-code parser (printrun's gcoder, tests/apps/check_gcode.py).
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -118,13 +119,17 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
     std::string error;
   };
   const std::vector<Case> cases = {
-      {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty'\n"},
+      {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty' (did you mean 'fill_density'?)\n"},
       {{"--fill-density", "120%"}, "error: --fill-density: expected 0-100% or 0-1, got '120%'\n"},
       {{"--fill-pattern", "gyroid"},
-       "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric\n"},
-      {{"--gcode-flavor", "sailfish"}, "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper\n"},
+       "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric (an option on the command "
+       "line overrides a profile's)\n"},
+      {{"--gcode-flavor", "sailfish"},
+       "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper (an option on the command line "
+       "overrides a profile's)\n"},
       {{"--seam-position", "spiral"},
-       "error: unknown seam position 'spiral', expected aligned, nearest, rear or random\n"},
+       "error: unknown seam position 'spiral', expected aligned, nearest, rear or random (an option on the command "
+       "line overrides a profile's)\n"},
       {{"--start-gcode", d.file("missing.gcode")},
        "error: " + d.file("missing.gcode") + ": cannot open the --start-gcode file\n"},
       {{"--layer-height", "0.5"},
@@ -294,4 +299,66 @@ TEST_CASE("thumbnail sizes and machine limits: bad values are one-line errors", 
     CHECK(r.err == error);
     CHECK(slurp(d.file("out.gcode")).empty());
   }
+}
+
+TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its start and end G-code evaluated", "[cli][gcode][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  const std::string mk3s = MLSLICE_TESTS_DIR "/data/prusaslicer/mk3s-quality-pla.ini";
+  // Its gyroid infill is the one thing mlslice cannot print: an error, and nothing written.
+  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", mk3s});
+  CHECK(r.status == 1);
+  CHECK(r.err == "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric (an option on the "
+                 "command line overrides a profile's)\n");
+  CHECK(slurp(d.file("b.gcode")).empty());
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", mk3s, "--fill-pattern", "rectilinear"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  // One warning lists what is not implemented, post_process among it.
+  const std::string head = "warning: 164 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+                           "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
+  CHECK(r.err.rfind(head, 0) == 0);
+  const std::string g = slurp(d.file("b.gcode"));
+  // The profile's start G-code with its placeholders and {if} blocks evaluated ...
+  CHECK(g.find("\nM862.3 P \"MK3S\" ; printer model check\nM862.1 P0.4 ; nozzle diameter check\n") != std::string::npos);
+  CHECK(g.find("\nM104 S215 ; set extruder temp\nM140 S60 ; set bed temp\n") != std::string::npos);
+  CHECK(g.find("\nM221 S95\n") != std::string::npos);  // {if layer_height<0.075}100{else}95{endif}
+  // ... and its end G-code: the 12 mm part's top layer at z = 12, lifted by 1 and by 49.
+  CHECK(g.find("\nG1 Z13 F720 ; Move print head up\n") != std::string::npos);
+  CHECK(g.find("\nG1 Z61 F720 ; Move print head further up\n") != std::string::npos);
+  // Its implemented keys take effect: relative E, its 250 x 210 bed (centred at 125, 105),
+  // its thumbnail, its object labels; the ignored ones are not in the header.
+  CHECK(g.find("\nM83 ; relative E\n") != std::string::npos);
+  CHECK(g.find("; thumbnail begin 160x120 ") != std::string::npos);
+  CHECK(g.find("\n; printing object b_1\n") != std::string::npos);
+  CHECK(g.find("; bed-shape = 0x0,250x0,250x210,0x210\n") != std::string::npos);
+  CHECK(g.find("avoid_crossing_perimeters") == std::string::npos);
+  CHECK(g.find("; slowdown-below-layer-time = 15\n") != std::string::npos);
+}
+
+TEST_CASE("a profile's post_process is never run, and a typo gets the nearest key", "[cli][gcode][profile][bad]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  const std::string marker = d.file("ran");
+  spit(d.file("p.ini"), "post_process = touch " + marker + "\ntemperature = 215,210\ninfill_overlap = 20%\n");
+  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", d.file("p.ini")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("warning: 1 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+                   "(post_process among them: a profile runs no program): post_process\n") != std::string::npos);
+  CHECK(!std::filesystem::exists(marker));
+  const std::string g = slurp(d.file("b.gcode"));
+  CHECK(g.find("; temperature = 215\n") != std::string::npos);  // the first extruder's of "215,210"
+  CHECK(g.find("; infill-overlap = 0.2\n") != std::string::npos);
+  spit(d.file("t.ini"), "temprature = 215\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("t.ini")});
+  CHECK(r.err == "error: " + d.file("t.ini") + ":1: unknown key 'temprature' (did you mean 'temperature'?)\n");
+  spit(d.file("s.ini"), "external_perimeter_speed = 50%\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("s.ini")});
+  CHECK(r.err == "error: " + d.file("s.ini") +
+                     ":1: external_perimeter_speed = 50%: a percentage is not taken here, expected a number\n");
+  spit(d.file("m.ini"), "start_gcode = M104 S{if temperature > 200}1\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("m.ini")});
+  CHECK(r.err == "error: " + d.file("m.ini") + ": start_gcode, the G-code template: an {if} has no {endif}\n");
+  CHECK(slurp(d.file("c.gcode")).empty());
 }

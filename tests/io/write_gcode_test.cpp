@@ -54,7 +54,7 @@ TEST_CASE("durations are written in PrusaSlicer's words", "[gcode]") {
 TEST_CASE("templates expand placeholders and name an unknown one", "[gcode]") {
   CHECK(expand_template("M104 S{temperature}", {{"temperature", "215"}}) == "M104 S215\n");
   CHECK_THROWS_WITH(expand_template("M190 S{bed_temp}", {{"temperature", "215"}, {"bed_temperature", "60"}}),
-                    "unknown placeholder {bed_temp} in the G-code template; known: temperature, bed_temperature");
+                    "line 1 of the G-code template: '{bed_temp}': unknown key 'bed_temp'");
 }
 
 TEST_CASE("absolute E with G92 E0 per layer, and the footer's filament is the sum of the moves", "[gcode]") {
