@@ -207,6 +207,7 @@ int run_analyze(const Args& args) {
     throw InputError("--persistence: expected a positive height in mm");
   Timer total;
   PreparedInput in = prepare_input(file, input);
+  if (!in.size_warning.empty()) std::cerr << "warning: " << file << ": " << in.size_warning << "\n";
   require_closed(in);
   MorseOptions mo;
   mo.f.d = parse_direction(direction);

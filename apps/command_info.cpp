@@ -176,6 +176,7 @@ int run_info(const Args& args) {
     return 0;
   Timer total;
   PreparedInput in = prepare_input(file, input);
+  if (!in.size_warning.empty()) std::cerr << "warning: " << file << ": " << in.size_warning << "\n";
   Timer t;
   const ProbeReport probe = probe_projection(in, probes);
   in.timing.emplace_back("projection", t.lap());

@@ -472,6 +472,10 @@ int run_slice(const Args& args) {
     const std::string job = std::filesystem::path(file).filename().string();
     meter.update(job, "reading");
     PreparedInput in = prepare_input(file, job_input);
+    if (!in.size_warning.empty()) {
+      if (strict) throw InputError(file + ": " + in.size_warning + " (--strict)");
+      warn(file + ": " + in.size_warning);
+    }
     require_closed(in);
     meter.update(job, "analysis");
     StageTimes timing = in.timing;

@@ -1,5 +1,6 @@
 #include "apps/input_options.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -23,6 +24,9 @@ po::options_description input_options_description(InputOptions& o) {
   d.add_options()("format", po::value(&o.format), "input format: ply, xyz, pwn or off (default: from the extension)")(
       "scale", po::value(&o.scale)->default_value(1.0), "multiply coordinates by S (after --units)")(
       "units", po::value(&o.units)->default_value("mm"), "units of the input: mm, inch or m (output is mm)")(
+      "rotate-x", po::value(&o.rotate_x)->default_value(0.0), "rotate the part about x first, degrees")(
+      "rotate-y", po::value(&o.rotate_y)->default_value(0.0), "then about y, degrees")(
+      "rotate", po::value(&o.rotate_z)->default_value(0.0), "then about z, degrees (PrusaSlicer's names and order)")(
       "normals", po::value(&o.normals)->default_value("auto"),
       "auto (the file's if it has them, else estimate), file, or estimate")(
       "normal-k", po::value(&o.normal_k)->default_value(18), "neighbours for normal estimation")(
@@ -51,7 +55,34 @@ double unit_factor(const InputOptions& o) {
   return f * o.scale;
 }
 
+// --rotate-x, then --rotate-y, then --rotate, on points and normals.
+void rotate_cloud(PointCloud& cloud, const InputOptions& o) {
+  if (o.rotate_x == 0 && o.rotate_y == 0 && o.rotate_z == 0) return;
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(o.rotate_z * kDeg, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(o.rotate_y * kDeg, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(o.rotate_x * kDeg, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  for (auto& p : cloud.points) p = r * p;
+  for (auto& n : cloud.normals) n = r * n;
+}
+
+std::string size_warning(const PointCloud& cloud, const InputOptions& o) {
+  if (cloud.points.empty()) return "";
+  const Eigen::Vector3d e = bounding_box(cloud.points).extent();
+  const double side = e.maxCoeff();
+  if (side >= kMinPartSize && side <= kMaxPartSize) return "";
+  std::ostringstream m;
+  m << std::fixed << std::setprecision(side < kMinPartSize ? 3 : 0) << "the part is " << e.x() << " x " << e.y()
+    << " x " << e.z() << " mm (--units " << o.units << ", --scale " << std::defaultfloat << o.scale
+    << "): " << (side < kMinPartSize ? "under 1 mm" : "over 2 m")
+    << ", almost always a unit mistake: is the file in " << o.units << "? (--units mm, inch or m; --scale S)";
+  return m.str();
+}
+
 void check_options(const InputOptions& o) {
+  for (const double a : {o.rotate_x, o.rotate_y, o.rotate_z})
+    if (!std::isfinite(a)) throw InputError("--rotate, --rotate-x, --rotate-y: expected degrees");
   if (o.normals != "auto" && o.normals != "file" && o.normals != "estimate")
     throw InputError("--normals: '" + o.normals + "', expected auto, file or estimate");
   if (o.normal_fit != "jet" && o.normal_fit != "pca")
@@ -84,6 +115,8 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
 
   if (in.unit_factor != 1.0)
     for (auto& p : in.cloud.points) p *= in.unit_factor;
+  rotate_cloud(in.cloud, o);
+  in.size_warning = size_warning(in.cloud, o);
   const bool estimate = o.normals == "estimate" || (o.normals == "auto" && !in.normals_in_file);
   if (o.normals == "file" && !in.normals_in_file)
     throw InputError(path + ": the file has no normals (--normals file), expected nx ny nz or use --normals estimate");

@@ -33,6 +33,9 @@ struct InputOptions {
   std::string format;  // empty: from the extension
   double scale = 1.0;
   std::string units = "mm";      // mm | inch | m
+  // PrusaSlicer's --rotate-x, --rotate-y, --rotate (degrees, right-handed), applied in that
+  // order to points and normals after the units, before anything else.
+  double rotate_x = 0.0, rotate_y = 0.0, rotate_z = 0.0;
   std::string normals = "auto";  // auto | file | estimate
   int normal_k = 18;
   std::string normal_fit = "jet";  // jet | pca
@@ -46,6 +49,10 @@ struct InputOptions {
 
 boost::program_options::options_description input_options_description(InputOptions& options);
 
+// A part's largest side below 1 mm or above 2 m, in mm after --units and --scale, is
+// almost always a unit mistake (a file in metres read as mm, or the other way round).
+constexpr double kMinPartSize = 1.0, kMaxPartSize = 2000.0;
+
 using StageTimes = std::vector<std::pair<std::string, double>>;
 
 struct PreparedInput {
@@ -56,6 +63,9 @@ struct PreparedInput {
   bool normals_estimated = false;
   NormalEstimate normal_report;
   double unit_factor = 1.0;  // input units to mm, scale included
+  // A part under kMinPartSize or over kMaxPartSize a side (almost always a unit mistake):
+  // the warning, or "".
+  std::string size_warning;
   double average_spacing = 0.0;
   double h = 0.0;
   bool h_automatic = true;

@@ -299,3 +299,62 @@ TEST_CASE("slice refuses a bad output format and writes nothing", "[cli][slice]"
   CHECK(r.err == "error: " + d.file("a.stl") + ": unknown layer format '.stl', expected .cli, .slc, .svg, .gcode, .sl1 or .sl1s\n");
   CHECK(d.entries().empty());
 }
+
+namespace {
+
+// The three numbers of "size": [x, y, z] in info's JSON.
+std::vector<double> json_size(const std::string& json) {
+  const auto at = json.find("\"size\": [");
+  std::vector<double> v;
+  if (at == std::string::npos) return v;
+  std::istringstream in(json.substr(at + 9));
+  for (double x; v.size() < 3 && in >> x;) {
+    v.push_back(x);
+    in.ignore(2);  // ", "
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("--rotate-x, --rotate-y, --rotate turn the part in PrusaSlicer's order", "[cli][input]") {
+  test::TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);  // 20 x 16 x 12 mm
+  const std::vector<std::pair<std::vector<std::string>, std::vector<double>>> cases = {
+      {{}, {20, 16, 12}},
+      {{"--rotate-x", "90"}, {20, 12, 16}},
+      {{"--rotate", "90"}, {16, 20, 12}},
+      {{"--rotate-y", "90", "--rotate", "90"}, {16, 12, 20}},  // y first (12, 16, 20), then z
+  };
+  for (const auto& [args, size] : cases) {
+    std::vector<std::string> a = {"info", d.file("b.ply"), "--json"};
+    a.insert(a.end(), args.begin(), args.end());
+    const auto r = run_mlslice(a);
+    CAPTURE(args, r.err);
+    REQUIRE(r.status == 0);
+    const auto got = json_size(r.out);
+    REQUIRE(got.size() == 3);
+    for (int k = 0; k < 3; ++k) CHECK(got[k] == Approx(size[k]).margin(1e-9));
+  }
+  // The normals turn with the points: the turned box slices to the same layers as sideways.
+  const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("s.cli"), "--rotate-x", "90", "--layer-height", "2"});
+  CAPTURE(r.err);
+  CHECK(r.status == 0);
+  CHECK(r.out.find(": 8 layers, 8 contours") != std::string::npos);  // 16 mm tall now
+}
+
+TEST_CASE("a part under 1 mm or over 2 m is a warning naming the units, an error with --strict", "[cli][input][bad]") {
+  test::TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  auto r = run_mlslice({"info", d.file("b.ply"), "--units", "m"});
+  CHECK(r.status == 0);
+  CHECK(r.err == "warning: " + d.file("b.ply") +
+                     ": the part is 20000 x 16000 x 12000 mm (--units m, --scale 1): over 2 m, almost always a unit "
+                     "mistake: is the file in m? (--units mm, inch or m; --scale S)\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.cli"), "--scale", "0.01", "--strict"});
+  CHECK(r.status == 1);
+  CHECK(r.err == "error: " + d.file("b.ply") +
+                     ": the part is 0.200 x 0.160 x 0.120 mm (--units mm, --scale 0.01): under 1 mm, almost always a "
+                     "unit mistake: is the file in mm? (--units mm, inch or m; --scale S) (--strict)\n");
+  CHECK(slurp(d.file("b.cli")).empty());
+}
