@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "io/number_text.hpp"
 
 namespace mlslice {
 
@@ -75,7 +76,7 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "min-print-speed", po::value(&g.cooling.min_print_speed)->default_value(10.0), "mm/s: the slowest it gets");
   // Machine limits: PrusaSlicer's keys, "normal,silent" values (the normal one is used).
   o.machine_limits.clear();
-  for (const char* key : kMachineLimitKeys) o.machine_limits.emplace_back(key, "");
+  for (const char* key : kMachineLimitKeys) o.machine_limits.emplace_back(key, std::nan(""));
   for (auto& [key, value] : o.machine_limits)
     d.add_options()(("machine-" + key).c_str(), po::value(&value),
                     "machine limit (mm/s, mm/s²; PrusaSlicer's default if not given)");
@@ -137,10 +138,10 @@ void finish_machine_limits(FdmOptions& o) {
   static_assert(sizeof fields / sizeof fields[0] == sizeof kMachineLimitKeys / sizeof kMachineLimitKeys[0]);
   for (std::size_t i = 0; i < o.machine_limits.size(); ++i) {
     const auto& [key, value] = o.machine_limits[i];
-    if (value.empty()) continue;
-    const std::string normal = value.substr(0, value.find(','));
-    *fields[i] = parse_number("machine-" + key, normal);
-    if (*fields[i] < 0) throw InputError("--machine-" + key + ": expected 0 or more, got '" + value + "'");
+    if (std::isnan(value)) continue;
+    if (!(value >= 0 && std::isfinite(value)))
+      throw InputError("--machine-" + key + ": expected 0 or more, got " + shortest(value));
+    *fields[i] = value;
   }
   // Marlin (legacy) has no travel acceleration of its own: PrusaSlicer times travels with
   // the extruding one.

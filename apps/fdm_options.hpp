@@ -24,9 +24,9 @@ struct FdmOptions {
   std::string center;          // "X,Y"; default the bed's centre
   std::string preview_layers;  // "1,5,10" or "all"
   std::string thumbnails;      // "16x16,220x124" (PrusaSlicer's `thumbnails`)
-  // PrusaSlicer's machine limits as it writes them ("1250,1250": normal, silent mode; the
-  // first is used), by key without the machine_ prefix; empty: PrusaSlicer's default.
-  std::vector<std::pair<std::string, std::string>> machine_limits;
+  // PrusaSlicer's machine limits by key without the machine_ prefix (a profile's
+  // "1250,1250", normal and silent mode, gives the first); NaN: PrusaSlicer's default.
+  std::vector<std::pair<std::string, double>> machine_limits;
   // Filled by finish():
   std::vector<std::pair<int, int>> thumbnail_sizes;
   double bed_min_x = 0, bed_min_y = 0, bed_max_x = 200, bed_max_y = 200;

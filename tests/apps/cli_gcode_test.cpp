@@ -286,7 +286,9 @@ TEST_CASE("thumbnail sizes and machine limits: bad values are one-line errors", 
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--thumbnails", "16x16,0x20"}, "error: --thumbnails: '0x20', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
       {{"--thumbnails", "big"}, "error: --thumbnails: 'big', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
-      {{"--machine-max-acceleration-x", "fast"}, "error: --machine-max-acceleration-x: expected a number, got 'fast'\n"},
+      {{"--machine-max-acceleration-x", "fast"},
+       "error: the argument ('fast') for option '--machine-max-acceleration-x' is invalid\n"},
+      {{"--machine-max-jerk-x", "-1"}, "error: --machine-max-jerk-x: expected 0 or more, got -1\n"},
       {{"--min-print-speed", "0"},
        "error: --slowdown-below-layer-time: expected 0 or more s, --min-print-speed: a positive mm/s\n"},
   };
@@ -361,4 +363,33 @@ TEST_CASE("a profile's post_process is never run, and a typo gets the nearest ke
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("m.ini")});
   CHECK(r.err == "error: " + d.file("m.ini") + ": start_gcode, the G-code template: an {if} has no {endif}\n");
   CHECK(slurp(d.file("c.gcode")).empty());
+}
+
+TEST_CASE("a profile's machine values and the same values on the command line give the same bytes", "[cli][gcode][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "6000", "-o", d.file("b.ply")}).status == 0);
+  // PrusaSlicer's spelling and lists, as its --save writes them.
+  spit(d.file("m.ini"),
+       "bed_shape = 0x0,250x0,250x210,0x210\nnozzle_diameter = 0.6\nfilament_diameter = 2.85\ntemperature = 230,230\n"
+       "bed_temperature = 85\nretract_length = 1.2\nretract_speed = 40\nretract_lift = 0.3\n"
+       "retract_before_travel = 3\nfan_speed = 60\nperimeter_speed = 50\nexternal_perimeter_speed = 30\n"
+       "infill_speed = 90\ntravel_speed = 150\nmax_print_height = 210\nmachine_max_acceleration_extruding = 1000,800\n"
+       "slowdown_below_layer_time = 12\nmin_print_speed = 12\n");
+  const auto a = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("a.gcode"), "--load", d.file("m.ini"),
+                              "--layer-height", "0.3"});
+  const auto b = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--layer-height", "0.3",
+                              "--bed-shape", "0x0,250x0,250x210,0x210", "--nozzle-diameter", "0.6",
+                              "--filament-diameter", "2.85", "--temperature", "230", "--bed-temperature", "85",
+                              "--retract-length", "1.2", "--retract-speed", "40", "--retract-lift", "0.3",
+                              "--retract-before-travel", "3", "--fan-speed", "60", "--perimeter-speed", "50",
+                              "--external-perimeter-speed", "30", "--infill-speed", "90", "--travel-speed", "150",
+                              "--machine-max-acceleration-extruding", "1000", "--slowdown-below-layer-time", "12",
+                              "--min-print-speed", "12"});
+  CAPTURE(a.err, b.err);
+  REQUIRE(a.status == 0);
+  REQUIRE(b.status == 0);
+  CHECK(a.err.find("were ignored: max_print_height\n") != std::string::npos);  // not an mlslice setting
+  const std::string ga = slurp(d.file("a.gcode")), gb = slurp(d.file("b.gcode"));
+  CHECK(ga.find("M104 S230") != std::string::npos);
+  CHECK((ga == gb));
 }
