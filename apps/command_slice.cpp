@@ -90,6 +90,16 @@ void use_profile_templates(FdmOptions& fdm, const LoadedProfile& profile) {
   }
 }
 
+// The G-code file; a template fault only the print's own values reveal (a branch on
+// max_layer_z) is bad input, as the checks before slicing make it.
+GcodeSummary write_gcode_checked(const std::string& path, const std::vector<PrintLayer>& print, const GcodeSettings& g) {
+  try {
+    return write_gcode_file(path, print, g);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path + ": the start or end G-code, " + e.what());
+  }
+}
+
 // One warning naming the PrusaSlicer settings the profiles held that mlslice does not
 // implement (none: no warning).
 std::vector<std::string> ignored_settings_warning(const LoadedProfile& profile) {
@@ -100,6 +110,25 @@ std::vector<std::string> ignored_settings_warning(const LoadedProfile& profile) 
                   (programs ? " (post_process among them: a profile runs no program)" : "") + ":";
   for (std::size_t i = 0; i < profile.ignored.size(); ++i) w += (i ? ", " : " ") + profile.ignored[i];
   return {w};
+}
+
+// The printer an archive is for: .sl1s is the SL1S's, .sl1 the SL1's (PrusaSlicer names
+// them so), which --printer-model may not contradict; both in one run is an error.
+std::string resin_model_of_outputs(const std::vector<std::vector<std::string>>& job_outputs, const std::string& model,
+                                   bool model_defaulted) {
+  bool sl1 = false, sl1s = false;
+  for (const auto& outs : job_outputs)
+    for (const std::string& o : outs) {
+      const std::string ext = std::filesystem::path(o).extension().string();
+      sl1 |= ext == ".sl1", sl1s |= ext == ".sl1s";
+    }
+  if (sl1 && sl1s) throw InputError("-o: .sl1 is the SL1's archive and .sl1s the SL1S's; one printer a run");
+  const std::string by_extension = sl1s ? "SL1S" : "SL1";
+  if (model_defaulted) return by_extension;
+  if (model != by_extension && (model == "SL1" || model == "SL1S"))
+    throw InputError("--printer-model " + model + ": the " + model + "'s archive is ." +
+                     (model == "SL1" ? "sl1" : "sl1s") + ", not ." + (sl1s ? "sl1s" : "sl1"));
+  return model;
 }
 
 // config.ini's fileCreationTimestamp: SOURCE_DATE_EPOCH when set (reproducible runs, the
@@ -143,9 +172,8 @@ std::vector<std::string> label_objects(std::vector<FdmLayerInput>& fl, const std
 }
 
 // The resin archive: the layers on the display, thumbnails of the part, the archive.
-ResinSummary write_resin_archive(const std::string& path, const std::vector<Layer>& layers, const BoundingBox& part,
-                                 const ResinOptions& resin, unsigned threads) {
-  const std::vector<ResinLayer> shown = resin_layers(layers, part, resin, path);
+ResinSummary write_resin_archive(const std::string& path, const std::vector<Layer>& layers,
+                                 const std::vector<ResinLayer>& shown, const ResinOptions& resin, unsigned threads) {
   std::vector<RgbaImage> thumbnails;
   for (const auto& [w, h] : {std::pair{400, 400}, std::pair{800, 480}})  // PrusaSlicer's SL1 profiles' sizes
     thumbnails.push_back({w, h, render_thumbnail(layers, w, h)});
@@ -363,6 +391,7 @@ int run_slice(const Args& args) {
   if (resin_archive) {
     if (!explicit_planes.empty())
       throw InputError("--planes: not with a resin archive, whose layers follow --layer-height");
+    resin.printer_model = resin_model_of_outputs(job_outputs, resin.printer_model, vm["printer-model"].defaulted());
     finish_resin_options(resin, vm, layer_height);
     // A loaded PrusaSlicer configuration names its presets: config.ini says those names.
     for (const auto& [key, value] : profile.values) {
@@ -420,16 +449,20 @@ int run_slice(const Args& args) {
     }
     fdm.gcode.settings = settings;
   }
-  // A profile's output_filename_format names batch outputs; with -o the file is named.
-  if (!batch && !filename_format.empty() &&
-      std::find(args.begin(), args.end(), "--output-filename-format") == args.end() &&
+  // A profile's output_filename_format is not used: PrusaSlicer's always holds {print_time},
+  // known only once the print is planned; --output-filename-format on the command line is.
+  if (std::find(args.begin(), args.end(), "--output-filename-format") == args.end() &&
       std::none_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("--output-filename-format=", 0) == 0; }))
+  {
+    if (!filename_format.empty()) profile.ignored.push_back("output_filename_format");
     filename_format.clear();
+  }
   const std::vector<std::string> profile_warnings = ignored_settings_warning(profile);
   for (const std::string& w : profile_warnings) std::cerr << "warning: " << w << "\n";
   if (!filename_format.empty()) {  // the names need the settings: made now
     if (!batch) throw InputError("--output-filename-format: names batch outputs (--output-dir -f); -o names the file");
-    const Settings& values = settings;
+    Settings values = settings;  // mlslice's settings, then the profiles' keys ({printer_model} ...)
+    values.insert(values.end(), profile.values.begin(), profile.values.end());
     for (std::size_t k = 0; k < files.size(); ++k)
       for (std::size_t i = 0; i < formats.size(); ++i)
         job_outputs[k][i] = (std::filesystem::path(output_dir) /
@@ -614,6 +647,10 @@ int run_slice(const Args& args) {
       out << "PNG layers: " << layers.size() << " images of " << g.width << " x " << g.height << " pixels ("
           << pixel_size << " mm) in " << png_dir << "\n";
     }
+    // The resin layers on the display before any file is written: a part that does not fit
+    // fails here, leaving no other output behind.
+    std::vector<ResinLayer> shown;
+    if (resin_archive) shown = resin_layers(layers, bounding_box(in.cloud.points), resin, file);
     meter.update(job, "writing");
     for (const std::string& o : outputs) {
       const std::string ext = std::filesystem::path(o).extension().string();
@@ -622,11 +659,11 @@ int run_slice(const Args& args) {
       else if (ext == ".cli")
         write_cli(o, layers, co);
       else if (ext == ".slc")
-        write_slc(o, layers, explicit_planes.empty() ? layer_height : 0.0);
+        write_slc(o, layers, !explicit_planes.empty() ? 0.0 : resin_archive ? resin.job.layer_height : layer_height);
       else if (ext == ".gcode")
-        gsum = write_gcode_file(o, print, fdm.gcode);
+        gsum = write_gcode_checked(o, print, fdm.gcode);
       else if (ext == ".sl1" || ext == ".sl1s")
-        rsum = write_resin_archive(o, layers, bounding_box(in.cloud.points), resin, threads);
+        rsum = write_resin_archive(o, layers, shown, resin, threads);
       else if (!preview.empty())
         write_toolpath_svg(o, print, preview);
       else

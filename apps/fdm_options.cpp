@@ -145,7 +145,7 @@ void finish_machine_limits(FdmOptions& o) {
   }
   // Marlin (legacy) has no travel acceleration of its own: PrusaSlicer times travels with
   // the extruding one.
-  if (o.gcode.flavor == GcodeFlavor::Marlin) m.max_acceleration_travel = m.max_acceleration_extruding;
+  if (o.gcode_flavor == "marlin") m.max_acceleration_travel = m.max_acceleration_extruding;  // not marlin2
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ po::options_description input_options_description(InputOptions& o) {
       "units", po::value(&o.units)->default_value("mm"), "units of the input: mm, inch or m (output is mm)")(
       "rotate-x", po::value(&o.rotate_x)->default_value(0.0), "rotate the part about x first, degrees")(
       "rotate-y", po::value(&o.rotate_y)->default_value(0.0), "then about y, degrees")(
-      "rotate", po::value(&o.rotate_z)->default_value(0.0), "then about z, degrees (PrusaSlicer's names and order)")(
+      "rotate", po::value(&o.rotate_z)->default_value(0.0), "then about z, degrees (PrusaSlicer's names; always x, y, z in that order)")(
       "normals", po::value(&o.normals)->default_value("auto"),
       "auto (the file's if it has them, else estimate), file, or estimate")(
       "normal-k", po::value(&o.normal_k)->default_value(18), "neighbours for normal estimation")(

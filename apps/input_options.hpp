@@ -33,8 +33,8 @@ struct InputOptions {
   std::string format;  // empty: from the extension
   double scale = 1.0;
   std::string units = "mm";      // mm | inch | m
-  // PrusaSlicer's --rotate-x, --rotate-y, --rotate (degrees, right-handed), applied in that
-  // order to points and normals after the units, before anything else.
+  // PrusaSlicer's --rotate-x, --rotate-y, --rotate (degrees, right-handed), applied in this
+  // order (x, y, z) to points and normals after the units, before anything else.
   double rotate_x = 0.0, rotate_y = 0.0, rotate_z = 0.0;
   std::string normals = "auto";  // auto | file | estimate
   int normal_k = 18;

@@ -1,6 +1,8 @@
 #include "apps/profile.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 #include "core/input_error.hpp"
@@ -80,13 +82,15 @@ bool listed(const char* const* begin, const char* const* end, const std::string&
 std::string option_value(const std::string& key, const std::string& value, bool numeric, const std::string& where) {
   if (!numeric) return value;
   std::string v = value.substr(0, value.find(','));
-  if (!v.empty() && v.back() == '%') {
-    if (!listed(std::begin(kFractionKeys), std::end(kFractionKeys), key))
-      throw InputError(where + ": " + key + " = " + value + ": a percentage is not taken here, expected a number");
-    v.pop_back();
-    return std::to_string(std::stod(v) / 100.0);
-  }
-  return v;
+  const bool percent = !v.empty() && v.back() == '%';
+  if (percent && !listed(std::begin(kFractionKeys), std::end(kFractionKeys), key))
+    throw InputError(where + ": " + key + " = " + value + ": a percentage is not taken here, expected a number");
+  if (percent) v.pop_back();
+  char* end = nullptr;
+  const double number = std::strtod(v.c_str(), &end);
+  if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(number))
+    throw InputError(where + ": " + key + " = " + value + ": expected a number");
+  return percent ? std::to_string(number / 100.0) : v;
 }
 
 bool is_numeric(const boost::program_options::option_description& o) {

@@ -18,6 +18,14 @@ struct Value {
 
 bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+// PrusaSlicer matches with Perl's rules, where '.' matches a newline too (printer_notes
+// holds several lines); std::regex's ECMAScript '.' does not: the subject's newlines become
+// a control character that '.' matches.
+std::string dot_all(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', '\x1f');
+  return s;
+}
+
 std::string number_text(double v) {
   char buf[64];
   if (std::abs(v - std::round(v)) < 1e-12 && std::abs(v) < 1e15)
@@ -119,7 +127,7 @@ class Expression {
     for (const char* op : {"==", "!=", "<=", ">=", "=~", "!~", "<", ">"}) {
       if (!eat(op)) continue;
       const std::string o = op;
-      if (o == "=~" || o == "!~") return boolean(std::regex_match(as_text(l), regex()) == (o == "=~"));
+      if (o == "=~" || o == "!~") return boolean(std::regex_match(dot_all(as_text(l)), regex()) == (o == "=~"));
       const Value r = additive();
       const bool numbers = !l.is_text && !r.is_text;
       const int c = numbers ? (l.number < r.number ? -1 : l.number > r.number ? 1 : 0) : as_text(l).compare(as_text(r));
@@ -212,6 +220,7 @@ class Expression {
       while (eat(","));
       if (!eat(")")) fail("expected ')' after the arguments of " + f);
     }
+    if (f != "min" && f != "max" && f != "int" && f != "abs" && f != "round") fail("unknown function " + f);
     auto arity = [&](std::size_t n) {
       if (args.size() != n) fail(f + " takes " + std::to_string(n) + " argument(s)");
     };
@@ -237,7 +246,12 @@ class Expression {
     if (!raw) fail("unknown key '" + name + "'");
     const std::vector<std::string> list = elements(*raw);
     std::size_t index = 0;
-    if (eat("[")) {
+    const bool numbers = std::all_of(list.begin(), list.end(), [](const std::string& e) { return !from_text(e).is_text; });
+    if (!eat("[")) {  // no index: a list of numbers gives its first (one extruder), text itself
+      if (numbers || (!raw->empty() && raw->front() == '"')) return from_text(list.empty() ? std::string() : list[0]);
+      return from_text(*raw);
+    }
+    {
       const double at = number(ternary());
       if (!eat("]")) fail("expected ']'");
       if (at < 0 || at != std::floor(at)) fail("index " + number_text(at) + " of " + name);

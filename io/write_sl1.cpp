@@ -122,7 +122,7 @@ std::vector<double> resin_exposures(const ResinJob& job, std::size_t layers) {
   std::vector<double> t(layers, job.exposure_time);
   // The fade in the printer's own arithmetic (doubles, a running value), so that printTime
   // is the printer's to the microsecond: f drops by `delta` while it exceeds the normal time.
-  const double delta = (job.initial_exposure_time - job.exposure_time) / (job.faded_layers + 1);
+  const double delta = (job.initial_exposure_time - job.exposure_time) / (std::max(0, job.faded_layers) + 1);
   double f = job.initial_exposure_time;
   for (std::size_t i = 0; i < layers; ++i) {
     if (i < kInitialLayers) {

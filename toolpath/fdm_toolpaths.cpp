@@ -159,6 +159,7 @@ std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& lay
             if (d < best_d) best_d = d, best = i;
           }
         }
+      if (best == region.size()) break;  // no island has a vertex (cannot happen for a region of polygons)
       done[best] = true;
       current = object_of(best);
       std::vector<ExtrusionPath> paths =

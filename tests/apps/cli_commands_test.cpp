@@ -317,7 +317,7 @@ std::vector<double> json_size(const std::string& json) {
 
 }  // namespace
 
-TEST_CASE("--rotate-x, --rotate-y, --rotate turn the part in PrusaSlicer's order", "[cli][input]") {
+TEST_CASE("the rotation options turn the part about x, then y, then z", "[cli][input]") {
   test::TempDir d;
   REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);  // 20 x 16 x 12 mm
   const std::vector<std::pair<std::vector<std::string>, std::vector<double>>> cases = {

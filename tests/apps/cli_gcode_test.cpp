@@ -317,7 +317,7 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
-  const std::string head = "warning: 164 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+  const std::string head = "warning: 165 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
                            "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
   const std::string g = slurp(d.file("b.gcode"));
@@ -355,6 +355,9 @@ TEST_CASE("a profile's post_process is never run, and a typo gets the nearest ke
   spit(d.file("t.ini"), "temprature = 215\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("t.ini")});
   CHECK(r.err == "error: " + d.file("t.ini") + ":1: unknown key 'temprature' (did you mean 'temperature'?)\n");
+  spit(d.file("n.ini"), "first_layer_height = thick\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("n.ini")});
+  CHECK(r.err == "error: " + d.file("n.ini") + ":1: first_layer_height = thick: expected a number\n");
   spit(d.file("s.ini"), "external_perimeter_speed = 50%\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("s.ini")});
   CHECK(r.err == "error: " + d.file("s.ini") +

@@ -62,7 +62,8 @@ TEST_CASE("an SL1 archive of the sampled box with a hole matches PrusaSlicer's",
 TEST_CASE("an SL1S archive: its display, its model and elephant-foot compensation", "[cli][sl1]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box", "-n", "20000", "-o", d.file("box.ply")}).status == 0);
-  const auto r = run_mlslice({"slice", d.file("box.ply"), "-o", d.file("box.sl1s"), "--printer-model", "SL1S"});
+  // The extension says the printer (--printer-model SL1S agrees with it).
+  const auto r = run_mlslice({"slice", d.file("box.ply"), "-o", d.file("box.sl1s")});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   // A 12 mm box at 0.05 mm: 240 layers.
@@ -93,6 +94,11 @@ TEST_CASE("resin archives: bad values are one-line errors, nothing is written", 
       {{"--gamma-correction", "-1"}, "error: --gamma-correction: -1, expected 0 to 4\n"},
       {{"-o", d.file("b.gcode")}, "error: -o: G-code and a resin archive have different layers; slice them in two runs\n"},
       {{"--planes", "1,2"}, "error: --planes: not with a resin archive, whose layers follow --layer-height\n"},
+      {{"--printer-model", "SL1S"}, "error: --printer-model SL1S: the SL1S's archive is .sl1s, not .sl1\n"},
+      {{"-o", d.file("b.sl1s")}, "error: -o: .sl1 is the SL1's archive and .sl1s the SL1S's; one printer a run\n"},
+      // Too large for the display: found before any file is written, the CLI included.
+      {{"--scale", "7", "-o", d.file("b.cli")},
+       "error: " + d.file("b.ply") + ": the part (140.0 x 112.0 mm) does not fit the SL1's display (120.96 x 68.04 mm)\n"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"slice", d.file("b.ply"), "-o", d.file("out.sl1")};
@@ -103,6 +109,8 @@ TEST_CASE("resin archives: bad values are one-line errors, nothing is written", 
     CHECK(r.err == c.error);
     CHECK(slurp(d.file("out.sl1")).empty());
     CHECK(slurp(d.file("b.gcode")).empty());
+    CHECK(slurp(d.file("b.cli")).empty());
+    CHECK(slurp(d.file("b.sl1s")).empty());
   }
 }
 

@@ -17,6 +17,8 @@ const MacroValues kValues = {
     {"filament_settings_id", "\"Prusament PLA\";\"Prusament PETG\""},
     {"filament_type", "PLA,FLEX"},
     {"has_wipe_tower", "0"},
+    {"printer_notes", "Don't remove the following keywords!\nPRINTER_VENDOR_PRUSA3D\nPRINTER_MODEL_MK3\n"},
+    {"notes", "first, second"},
 };
 
 }  // namespace
@@ -43,6 +45,11 @@ TEST_CASE("macros: if, elsif, else and endif, nested, with comparisons and regul
   CHECK(expand_macros("{if not has_wipe_tower and max_layer_z < max_print_height}a{if 1 > 2}b{endif}c{endif}", kValues) ==
         "ac");
   CHECK(expand_macros("{if printer_model !~ /MK3.*/}x{else}y{endif}", kValues) == "y");
+  // '.' matches a newline, as in PrusaSlicer's (Perl's) regular expressions: printer_notes
+  // holds several lines.
+  CHECK(expand_macros("{if printer_notes=~/.*PRINTER_MODEL_MK3.*/}mk3{endif}", kValues) == "mk3");
+  // A text with a comma is one text without an index.
+  CHECK(expand_macros("; {notes}", kValues) == "; first, second");
   // An inactive branch is not evaluated (its unknown keys are no error).
   CHECK(expand_macros("{if 0}{no_such_key}{endif}ok", kValues) == "ok");
 }
@@ -56,4 +63,5 @@ TEST_CASE("macros: faults name the line and what is wrong", "[gcode-macro]") {
   CHECK_THROWS_WITH(expand_macros("a\n\n{endif}", kValues), "line 3 of the G-code template: {endif} without {if}");
   CHECK_THROWS_WITH(expand_macros("{1 +}", kValues), "line 1 of the G-code template: '{1 +}': an operand is missing");
   CHECK_THROWS_WITH(expand_macros("M104 S{temperature", kValues), "line 1 of the G-code template: unclosed '{'");
+  CHECK_THROWS_WITH(expand_macros("{foo(1, 2)}", kValues), "line 1 of the G-code template: '{foo(1, 2)}': unknown function foo");
 }

@@ -190,3 +190,16 @@ TEST_CASE("the estimate counts acceleration: slower than distance over feed rate
   CHECK(left.back() == 0);
   CHECK(std::is_sorted(left.rbegin(), left.rend()));
 }
+
+TEST_CASE("absolute E is set again after a start template that switched to relative", "[gcode]") {
+  GcodeSettings g;
+  g.start_gcode = "G28\nM83 ; extruder relative mode\nG1 X10 E5\n";
+  std::ostringstream out;
+  write_gcode(out, two_squares(), g);
+  const std::string text = out.str();
+  const auto after = text.find("M83 ; extruder relative mode");
+  REQUIRE(after != std::string::npos);
+  const auto m82 = text.find("\nM82\n", after), layer = text.find(";LAYER_CHANGE", after);
+  CHECK(m82 != std::string::npos);
+  CHECK(m82 < layer);
+}
