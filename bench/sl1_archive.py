@@ -61,11 +61,11 @@ class Archive:
         return png_grey(self.zip.read(name), f"{self.path}:{name}")
 
 
-def layer_iou(a, b, i):
-    """Intersection over union of layer i of archives a and b, thresholded at 50 %
-    (1.0 when both are empty)."""
+def layer_iou(a, b, i, j=None):
+    """Intersection over union of layer i of archive a and layer j (default i) of archive
+    b, thresholded at 50 % (1.0 when both are empty)."""
     wa, ha, ra = a.layer(i)
-    wb, hb, rb = b.layer(i)
+    wb, hb, rb = b.layer(i if j is None else j)
     if (wa, ha) != (wb, hb):
         raise ValueError(f"layer {i}: {wa} x {ha} against {wb} x {hb} pixels")
     ma, mb = mask(ra), mask(rb)

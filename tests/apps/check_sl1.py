@@ -7,7 +7,7 @@ intersection over union of each of its layers with ours thresholded at 50 %.
 
   check_sl1.py OURS.sl1 [PRUSASLICER.sl1]
 """
-import os, struct, sys, zlib
+import os, struct, sys, zlib  # noqa: E401
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench"))
 import sl1_archive  # noqa: E402
@@ -32,9 +32,5 @@ if len(sys.argv) > 2:
     print("ref_layers", int(ref.config["numFast"]) + int(ref.config["numSlow"]))
     print("ref_keys", " ".join(sorted(ref.config)))
     for i, name in enumerate(ref.layers):
-        index = int(name[len(ref.config["jobDir"]):-4])
-        a = ref.layer(i)
-        b = ours.layer(index)
-        ma, mb = sl1_archive.mask(a[2]), sl1_archive.mask(b[2])
-        union = sl1_archive.popcount(ma | mb)
-        print("iou", index, "%.5f" % (sl1_archive.popcount(ma & mb) / union if union else 1.0))
+        index = int(name[len(ref.config["jobDir"]):-4])  # the reference holds a subset of the layers
+        print("iou", index, "%.5f" % sl1_archive.layer_iou(ref, ours, i, index))
