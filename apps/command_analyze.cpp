@@ -142,6 +142,7 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
   j.field("samples", a.candidates.samples);
   j.field("prefiltered", a.candidates.prefiltered);
   j.field("candidates", a.candidates.candidates);
+  j.field("refined", a.candidates.refined);
   j.field("converged", a.candidates.converged);
   j.field("not_converged", a.candidates.not_converged.size());
   j.field("unique_points", a.entities.unique_points);

@@ -327,19 +327,44 @@ EntityResult build_critical_entities(const MlsSurface& surface, const HeightFunc
     std::vector<std::size_t> live;
     for (std::size_t ci = 0; ci < clusters.size(); ++ci)
       if (!clusters[ci].empty()) live.push_back(ci);
+    auto near_in_height = [&](std::size_t a, std::size_t b) {
+      return std::abs(analysed[a].entity.height - analysed[b].entity.height) <= persistence;
+    };
+    // The entities a region may absorb need their contours: analysed as regions, in
+    // parallel (each is independent of the others).
+    std::vector<std::size_t> need;
+    for (std::size_t b : live) {
+      if (analysed[b].region) continue;
+      for (std::size_t a : live)
+        if (a != b && analysed[a].region && near_in_height(a, b)) {
+          need.push_back(b);
+          break;
+        }
+    }
+    parallel_for(need.size(), o.threads, [&](std::size_t k) {
+      analysed[need[k]] = analyse_cluster(surface, f, points, clusters[need[k]], o, true);
+    });
+    // Each region takes every piece that borders its contours, then is analysed once again
+    // (before: once again per piece, 84 times in a row on the corpus's tunnelled cube).
+    std::vector<std::size_t> grown;
     for (std::size_t a : live) {
-      if (!analysed[a].region) continue;
+      if (!analysed[a].region || clusters[a].empty()) continue;
+      bool took = false;
       for (std::size_t b : live) {
-        if (b == a || clusters[b].empty() || clusters[a].empty()) continue;
-        if (std::abs(analysed[a].entity.height - analysed[b].entity.height) > persistence) continue;
-        if (!analysed[b].region) analysed[b] = analyse_cluster(surface, f, points, clusters[b], o, true);
+        if (b == a || clusters[b].empty() || !near_in_height(a, b)) continue;
         if (!share_contour(analysed[a], analysed[b], f, h)) continue;
         clusters[a].insert(clusters[a].end(), clusters[b].begin(), clusters[b].end());
         clusters[b].clear();
-        analysed[a] = analyse_cluster(surface, f, points, clusters[a], o, true);
-        merged = true;
+        took = true;
       }
+      if (took) grown.push_back(a);
     }
+    grown.erase(std::remove_if(grown.begin(), grown.end(), [&](std::size_t a) { return clusters[a].empty(); }),
+                grown.end());
+    parallel_for(grown.size(), o.threads, [&](std::size_t k) {
+      analysed[grown[k]] = analyse_cluster(surface, f, points, clusters[grown[k]], o, true);
+    });
+    merged = !grown.empty() || !need.empty();
   }
   for (std::size_t ci = 0; ci < clusters.size(); ++ci) {
     if (clusters[ci].empty()) continue;

@@ -3,11 +3,32 @@
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include "core/mls_projection.hpp"
 #include "core/parallel_for.hpp"
 
 namespace mlslice {
+
+namespace {
+
+struct CellKey {
+  std::int64_t i, j, k;
+  bool up;
+  bool operator==(const CellKey& o) const { return i == o.i && j == o.j && k == o.k && up == o.up; }
+};
+
+struct CellKeyHash {
+  std::size_t operator()(const CellKey& c) const {
+    std::uint64_t v = static_cast<std::uint64_t>(c.i) * 0x9E3779B97F4A7C15ull;
+    v ^= static_cast<std::uint64_t>(c.j) * 0xC2B2AE3D27D4EB4Full + (v << 6) + (v >> 2);
+    v ^= static_cast<std::uint64_t>(c.k) * 0x165667B19E3779F9ull + (v << 6) + (v >> 2);
+    return static_cast<std::size_t>(v ^ (c.up ? 1u : 0u));
+  }
+};
+
+}  // namespace
 
 std::string to_string(CriticalType type) {
   switch (type) {
@@ -150,6 +171,30 @@ CriticalPoint classify_critical_point(const MlsSurface& surface, const HeightFun
   return c;
 }
 
+namespace {
+
+// One candidate per cube of side `cell` and facing (CandidateOptions::thin_cell_factor):
+// the one of smallest φ, the lowest index on a tie, so the choice does not depend on the
+// thread count. cell <= 0 keeps every candidate.
+std::vector<char> thin_candidates(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& phi,
+                                  const std::vector<char>& up, const std::vector<char>& candidate, double cell) {
+  if (!(cell > 0)) return candidate;
+  std::unordered_map<CellKey, std::size_t, CellKeyHash> best;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    if (!candidate[k]) continue;
+    const CellKey key{static_cast<std::int64_t>(std::floor(x[k].x() / cell)),
+                      static_cast<std::int64_t>(std::floor(x[k].y() / cell)),
+                      static_cast<std::int64_t>(std::floor(x[k].z() / cell)), up[k] != 0};
+    const auto [it, inserted] = best.emplace(key, k);
+    if (!inserted && phi[k] < phi[it->second]) it->second = k;
+  }
+  std::vector<char> chosen(x.size(), 0);
+  for (const auto& kv : best) chosen[kv.second] = 1;
+  return chosen;
+}
+
+}  // namespace
+
 std::vector<RefinedPoint> find_critical_candidates(const MlsSurface& surface, const HeightFunction& f,
                                                    const CandidateOptions& options, CandidateReport& report) {
   const PointCloud& cloud = surface.cloud();
@@ -166,6 +211,8 @@ std::vector<RefinedPoint> find_critical_candidates(const MlsSurface& surface, co
   // Step 1, candidates: project, keep φ < ε (Eq. 7).
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Eigen::Vector3d> projected(pre.size());
+  std::vector<double> phi_of(pre.size(), 0.0);
+  std::vector<char> facing_up(pre.size(), 0);
   parallel_for(pre.size(), options.threads, [&](std::size_t k) {
     const Projection p = project_to_surface(surface, cloud.points[pre[k]]);
     if (p.status != ProjectionStatus::Converged) return;
@@ -173,12 +220,18 @@ std::vector<RefinedPoint> find_critical_candidates(const MlsSurface& surface, co
     const double phi = 1.0 - c * c;  // Eq. (7), with |∇f| = 1
     if (phi >= options.phi_epsilon) return;
     projected[k] = p.point;
+    phi_of[k] = phi;
+    facing_up[k] = c > 0;
     outcome[k] = Outcome::Failed;  // a candidate; refined below
   });
+  std::vector<char> is_candidate(pre.size(), 0);
+  for (std::size_t k = 0; k < pre.size(); ++k) is_candidate[k] = outcome[k] != Outcome::NotCandidate;
+  const std::vector<char> chosen =
+      thin_candidates(projected, phi_of, facing_up, is_candidate, options.thin_cell_factor * surface.h());
   const auto t1 = std::chrono::steady_clock::now();
   // Step 2, refinement of Eq. (6).
   parallel_for(pre.size(), options.threads, [&](std::size_t k) {
-    if (outcome[k] == Outcome::NotCandidate) return;
+    if (!chosen[k]) return;
     refined[k] = refine_critical_point(surface, f, projected[k]);
     outcome[k] = refined[k].status == RefineStatus::Converged ? Outcome::Converged : Outcome::Failed;
     if (outcome[k] == Outcome::Failed) refined[k].x = projected[k];
@@ -190,6 +243,8 @@ std::vector<RefinedPoint> find_critical_candidates(const MlsSurface& surface, co
   for (std::size_t k = 0; k < pre.size(); ++k) {
     if (outcome[k] == Outcome::NotCandidate) continue;
     ++report.candidates;
+    if (!chosen[k]) continue;
+    ++report.refined;
     if (outcome[k] == Outcome::Converged) {
       ++report.converged;
       out.push_back(refined[k]);

@@ -14,6 +14,13 @@ struct CandidateOptions {
   // (estimated normals noisier than 30°, or features narrower than the spacing).
   double prefilter_degrees = 30.0;
   double phi_epsilon = 0.05;  // Eq. (7): φ < ε keeps a candidate (the normal within 13° of d)
+  // Departure from the paper (which refines every candidate): of the candidates in one
+  // cube of this side (relative to h), facing the same way (up or down), only the one of
+  // smallest φ is refined. Candidates that close converge to the same critical point, or
+  // to the same degenerate region (a flat face gave 35k–68k candidates on the corpus at
+  // 100k points, every one refined, 2.9–6 s). Half an h keeps a region's extent finely
+  // enough for its rim test (members within 1.5 h, critical_entities.cpp); 0 refines all.
+  double thin_cell_factor = 0.5;
   unsigned threads = 0;       // 0: all cores
 };
 
@@ -30,6 +37,7 @@ struct CandidateReport {
   std::size_t samples = 0;
   std::size_t prefiltered = 0;  // passed the sample-normal filter
   std::size_t candidates = 0;   // φ < ε after projection
+  std::size_t refined = 0;      // candidates refined (one per cell, CandidateOptions::thin_cell_factor)
   std::size_t converged = 0;
   std::vector<Eigen::Vector3d> not_converged;  // candidates whose refinement failed
   double seconds_candidates = 0, seconds_refine = 0;
@@ -44,8 +52,8 @@ RefinedPoint refine_critical_point(const MlsSurface& surface, const HeightFuncti
 // singular relative to its scale.
 CriticalPoint classify_critical_point(const MlsSurface& surface, const HeightFunction& f, const RefinedPoint& p);
 
-// Candidates from every (pre-filtered) sample, refined; converged results in sample
-// order (duplicates not merged).
+// Candidates from every (pre-filtered) sample, thinned to one per cell, refined; converged
+// results in sample order (duplicates not merged).
 std::vector<RefinedPoint> find_critical_candidates(const MlsSurface& surface, const HeightFunction& f,
                                                    const CandidateOptions& options, CandidateReport& report);
 

@@ -19,9 +19,10 @@ struct LineStart {
 };
 
 double distance_to_entity(const CriticalPoint& e, const Eigen::Vector3d& p) {
+  // Every member: a subsample (500 of a flat face's 12k) left gaps wider than the 4 h
+  // reach of attach() on the corpus's chamfered block, and its lines reached nothing.
   double d = (e.position - p).norm();
-  const std::size_t stride = std::max<std::size_t>(1, e.members.size() / 500);
-  for (std::size_t k = 0; k < e.members.size(); k += stride) d = std::min(d, (e.members[k] - p).norm());
+  for (const Eigen::Vector3d& m : e.members) d = std::min(d, (m - p).norm());
   return d;
 }
 
