@@ -210,6 +210,64 @@ Analysed analyse_cluster(const MlsSurface& surface, const HeightFunction& f, con
   return out;
 }
 
+// The height an analysed cluster stands at: its entity's, or a cancelled region's own
+// (a cancelled cluster has no entity; its default height 0 made it merge by z = 0).
+double cluster_height(const Analysed& a) { return a.keep ? a.entity.height : a.cancelled.height; }
+
+// A degenerate region found in pieces shows as several regions at the same height that
+// border the same contours. Entities within the persistence threshold in height of a
+// region, whose contours coincide with the region's, are merged into it, in rounds: the
+// entities a region may absorb are analysed as regions (in parallel), each region takes
+// every piece that borders its contours, the grown ones are analysed again (in parallel),
+// until a round does neither. (Before: the region was analysed again after each piece,
+// one after another, 84 times on the corpus's tunnelled cube, 11 s of its 19 s.)
+void merge_region_pieces(const MlsSurface& surface, const HeightFunction& f, const std::vector<CriticalPoint>& points,
+                         const EntityOptions& o, std::vector<std::vector<std::size_t>>& clusters,
+                         std::vector<Analysed>& analysed) {
+  const double h = surface.h();
+  const double persistence = o.persistence > 0 ? o.persistence : 0.5 * h;
+  auto near_in_height = [&](std::size_t a, std::size_t b) {
+    return std::abs(cluster_height(analysed[a]) - cluster_height(analysed[b])) <= persistence;
+  };
+  for (bool again = true; again;) {
+    std::vector<std::size_t> live;
+    for (std::size_t ci = 0; ci < clusters.size(); ++ci)
+      if (!clusters[ci].empty()) live.push_back(ci);
+    std::vector<std::size_t> need;
+    for (std::size_t b : live) {
+      if (analysed[b].region) continue;
+      for (std::size_t a : live)
+        if (a != b && analysed[a].region && near_in_height(a, b)) {
+          need.push_back(b);
+          break;
+        }
+    }
+    parallel_for(need.size(), o.threads, [&](std::size_t k) {
+      analysed[need[k]] = analyse_cluster(surface, f, points, clusters[need[k]], o, true);
+    });
+    std::vector<std::size_t> grown;
+    for (std::size_t a : live) {
+      if (!analysed[a].region || clusters[a].empty()) continue;
+      bool took = false;
+      for (std::size_t b : live) {
+        if (b == a || clusters[b].empty() || !near_in_height(a, b)) continue;
+        if (!share_contour(analysed[a], analysed[b], f, h)) continue;
+        clusters[a].insert(clusters[a].end(), clusters[b].begin(), clusters[b].end());
+        clusters[b].clear();
+        took = true;
+      }
+      if (took) grown.push_back(a);
+    }
+    grown.erase(std::remove_if(grown.begin(), grown.end(), [&](std::size_t a) { return clusters[a].empty(); }),
+                grown.end());
+    parallel_for(grown.size(), o.threads, [&](std::size_t k) {
+      analysed[grown[k]] = analyse_cluster(surface, f, points, clusters[grown[k]], o, true);
+    });
+    // Entities analysed as regions this round may border others in the next.
+    again = !grown.empty() || !need.empty();
+  }
+}
+
 }  // namespace
 
 std::vector<Contour> contours_near(const MlsSurface& surface, const SlicePlane& plane,
@@ -318,54 +376,8 @@ EntityResult build_critical_entities(const MlsSurface& surface, const HeightFunc
   parallel_for(clusters.size(), o.threads,
                [&](std::size_t ci) { analysed[ci] = analyse_cluster(surface, f, points, clusters[ci], o, false); });
   // Pass 2: a degenerate region found in pieces (a circle of maxima whose candidates did
-  // not all converge next to each other) shows as several regions at the same height
-  // that border the same contours. Entities within the persistence threshold in height of
-  // a region, whose contours coincide with the region's, are merged and analysed again.
-  const double persistence = o.persistence > 0 ? o.persistence : 0.5 * h;
-  for (bool merged = true; merged;) {
-    merged = false;
-    std::vector<std::size_t> live;
-    for (std::size_t ci = 0; ci < clusters.size(); ++ci)
-      if (!clusters[ci].empty()) live.push_back(ci);
-    auto near_in_height = [&](std::size_t a, std::size_t b) {
-      return std::abs(analysed[a].entity.height - analysed[b].entity.height) <= persistence;
-    };
-    // The entities a region may absorb need their contours: analysed as regions, in
-    // parallel (each is independent of the others).
-    std::vector<std::size_t> need;
-    for (std::size_t b : live) {
-      if (analysed[b].region) continue;
-      for (std::size_t a : live)
-        if (a != b && analysed[a].region && near_in_height(a, b)) {
-          need.push_back(b);
-          break;
-        }
-    }
-    parallel_for(need.size(), o.threads, [&](std::size_t k) {
-      analysed[need[k]] = analyse_cluster(surface, f, points, clusters[need[k]], o, true);
-    });
-    // Each region takes every piece that borders its contours, then is analysed once again
-    // (before: once again per piece, 84 times in a row on the corpus's tunnelled cube).
-    std::vector<std::size_t> grown;
-    for (std::size_t a : live) {
-      if (!analysed[a].region || clusters[a].empty()) continue;
-      bool took = false;
-      for (std::size_t b : live) {
-        if (b == a || clusters[b].empty() || !near_in_height(a, b)) continue;
-        if (!share_contour(analysed[a], analysed[b], f, h)) continue;
-        clusters[a].insert(clusters[a].end(), clusters[b].begin(), clusters[b].end());
-        clusters[b].clear();
-        took = true;
-      }
-      if (took) grown.push_back(a);
-    }
-    grown.erase(std::remove_if(grown.begin(), grown.end(), [&](std::size_t a) { return clusters[a].empty(); }),
-                grown.end());
-    parallel_for(grown.size(), o.threads, [&](std::size_t k) {
-      analysed[grown[k]] = analyse_cluster(surface, f, points, clusters[grown[k]], o, true);
-    });
-    merged = !grown.empty() || !need.empty();
-  }
+  // not all converge next to each other).
+  merge_region_pieces(surface, f, points, o, clusters, analysed);
   for (std::size_t ci = 0; ci < clusters.size(); ++ci) {
     if (clusters[ci].empty()) continue;
     Analysed& an = analysed[ci];

@@ -1,5 +1,6 @@
 #include "core/reeb_graph.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <limits>
 #include <numeric>
@@ -18,9 +19,27 @@ struct LineStart {
   bool ascending;
 };
 
-double distance_to_entity(const CriticalPoint& e, const Eigen::Vector3d& p) {
-  // Every member: a subsample (500 of a flat face's 12k) left gaps wider than the 4 h
-  // reach of attach() on the corpus's chamfered block, and its lines reached nothing.
+// An entity's point and members, with their bounding box (which bounds the distance from
+// below, so that far entities cost no scan of their members).
+struct EntityExtent {
+  Eigen::AlignedBox3d box;
+};
+
+std::vector<EntityExtent> entity_extents(const std::vector<CriticalPoint>& entities) {
+  std::vector<EntityExtent> out(entities.size());
+  for (std::size_t i = 0; i < entities.size(); ++i) {
+    out[i].box.extend(entities[i].position);
+    for (const Eigen::Vector3d& m : entities[i].members) out[i].box.extend(m);
+  }
+  return out;
+}
+
+// The distance from p to the entity's point or nearest member, or infinity when it is
+// surely `bound` or more. Every member: a subsample (500 of a flat face's 12k) left gaps
+// wider than the 4 h reach of attach() on the corpus's chamfered block, and its lines
+// reached nothing.
+double distance_to_entity(const CriticalPoint& e, const EntityExtent& x, const Eigen::Vector3d& p, double bound) {
+  if (x.box.exteriorDistance(p) >= bound) return std::numeric_limits<double>::infinity();
   double d = (e.position - p).norm();
   for (const Eigen::Vector3d& m : e.members) d = std::min(d, (m - p).norm());
   return d;
@@ -31,19 +50,21 @@ double distance_to_entity(const CriticalPoint& e, const Eigen::Vector3d& p) {
 // line can run into another saddle (a saddle-saddle connection, as on the double torus's
 // plane of symmetry), and then the arc joins the two saddles, which is an arc of the
 // Reeb graph as well.
-int attach(const std::vector<CriticalPoint>& entities, const Eigen::Vector3d& end, bool ascending, int from, double h) {
+int attach(const std::vector<CriticalPoint>& entities, const std::vector<EntityExtent>& extents,
+           const Eigen::Vector3d& end, bool ascending, int from, double h) {
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   const double from_height = entities[static_cast<std::size_t>(from)].height;
-  for (const CriticalPoint& e : entities) {
+  for (std::size_t k = 0; k < entities.size(); ++k) {
+    const CriticalPoint& e = entities[k];
     if (e.id == from) continue;
     if (ascending ? e.height <= from_height : e.height >= from_height) continue;
-    const double d = distance_to_entity(e, end);
     // A line stops where the slope falls below stop_slope, about stop_slope / μ from an
     // extremum whose smaller restricted eigenvalue is μ: on a dense scan (small h) of a
     // gently curved part that is more than 4 h (measured on the 1M-point trefoil).
     const double mu = std::max(e.eigenvalues.cwiseAbs().minCoeff(), 1e-3);
     const double reach = 4.0 * h + (e.degenerate ? 0.0 : 1.5 * IntegralLineOptions{}.stop_slope / mu);
+    const double d = distance_to_entity(e, extents[k], end, std::min(reach, best_d));
     if (d < reach && d < best_d) {
       best_d = d;
       best = e.id;
@@ -76,6 +97,7 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
                                     const std::vector<CriticalPoint>& entities, unsigned threads) {
   MorseSmaleComplex msc;
   const double h = surface.h();
+  const std::vector<EntityExtent> extents = entity_extents(entities);
   std::vector<LineStart> starts;
   for (const CriticalPoint& e : entities) {
     const bool saddle = is_saddle(e.type);
@@ -113,7 +135,7 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const LineStart& s = starts[i];
     const IntegralLine& line = lines[i];
-    const int to = line.points.empty() ? -1 : attach(entities, line.points.back(), s.ascending, s.from, h);
+    const int to = line.points.empty() ? -1 : attach(entities, extents, line.points.back(), s.ascending, s.from, h);
     if (to < 0) {
       std::ostringstream w;
       w << (s.ascending ? "ascending" : "descending") << " line from entity " << s.from << " reached no "
@@ -142,7 +164,7 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
     const Eigen::Vector3d start = e.position + 0.5 * h * e.eigenvectors[0];
     const IntegralLine line = trace_integral_line(surface, f, start, true, line_options);
     ++msc.lines_traced;
-    const int to = line.points.empty() ? -1 : attach(entities, line.points.back(), true, e.id, h);
+    const int to = line.points.empty() ? -1 : attach(entities, extents, line.points.back(), true, e.id, h);
     if (to < 0) {
       msc.failures.push_back("ascending line from minimum " + std::to_string(e.id) + " reached no maximum");
       continue;

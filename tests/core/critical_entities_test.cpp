@@ -119,3 +119,36 @@ TEST_CASE("a monkey saddle: one degenerate saddle of multiplicity 2 between thre
   for (int k = 2; k < 5; ++k) CHECK(e[static_cast<std::size_t>(k)].type == CriticalType::Max);
   CHECK(chi(f.entities) == 2);
 }
+
+TEST_CASE("thinned candidates give the same entities as refining every candidate, on any thread count",
+          "[critical][degenerate]") {
+  // One candidate per 0.5 h cell is refined (CandidateOptions::thin_cell_factor): on flat
+  // faces every sample is a candidate, and the thinning must not change what is found.
+  const ShapeKind kind = GENERATE(ShapeKind::Box, ShapeKind::BoxWithHole, ShapeKind::TorusStanding);
+  CAPTURE(shape_name(kind));
+  auto s = test::sampled_surface(kind, 20000, 0.0);
+  auto run = [&](double cell, unsigned threads, CandidateReport& report) {
+    CandidateOptions co;
+    co.thin_cell_factor = cell;
+    co.threads = threads;
+    EntityOptions eo;
+    eo.threads = threads;
+    const auto refined = find_critical_candidates(*s.surface, HeightFunction{}, co, report);
+    return build_critical_entities(*s.surface, HeightFunction{}, refined, eo);
+  };
+  CandidateReport all, thinned, thinned_one;
+  const EntityResult a = run(0.0, 0, all);
+  const EntityResult b = run(0.5, 0, thinned);
+  const EntityResult c = run(0.5, 1, thinned_one);
+  CHECK(all.refined == all.candidates);
+  CHECK(thinned.candidates == all.candidates);
+  CHECK(thinned.refined < thinned.candidates);
+  CHECK(thinned.converged + thinned.not_converged.size() == thinned.refined);
+  CHECK(counts(b) == counts(a));
+  CHECK(chi(b) == chi(a));
+  REQUIRE(b.entities.size() == c.entities.size());
+  for (std::size_t i = 0; i < b.entities.size(); ++i) {
+    CHECK(b.entities[i].position == c.entities[i].position);
+    CHECK(b.entities[i].members.size() == c.entities[i].members.size());
+  }
+}
