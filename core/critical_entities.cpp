@@ -220,7 +220,7 @@ double cluster_height(const Analysed& a) { return a.keep ? a.entity.height : a.c
 // entities a region may absorb are analysed as regions (in parallel), each region takes
 // every piece that borders its contours, the grown ones are analysed again (in parallel),
 // until a round does neither. (Before: the region was analysed again after each piece,
-// one after another, 84 times on the corpus's tunnelled cube, 11 s of its 19 s.)
+// one after another, 84 times on the corpus's tunnelled cube, 11 s of its 19–22 s.)
 void merge_region_pieces(const MlsSurface& surface, const HeightFunction& f, const std::vector<CriticalPoint>& points,
                          const EntityOptions& o, std::vector<std::vector<std::size_t>>& clusters,
                          std::vector<Analysed>& analysed) {

@@ -19,8 +19,8 @@ struct LineStart {
   bool ascending;
 };
 
-// An entity's point and members, with their bounding box (which bounds the distance from
-// below, so that far entities cost no scan of their members).
+// The bounding box of an entity's point and members: it bounds the distance from below,
+// so that far entities cost no scan of their members.
 struct EntityExtent {
   Eigen::AlignedBox3d box;
 };

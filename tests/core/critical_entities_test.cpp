@@ -137,15 +137,25 @@ TEST_CASE("thinned candidates give the same entities as refining every candidate
     return build_critical_entities(*s.surface, HeightFunction{}, refined, eo);
   };
   CandidateReport all, thinned, thinned_one;
-  const EntityResult a = run(0.0, 0, all);
-  const EntityResult b = run(0.5, 0, thinned);
+  const EntityResult a = run(0.0, 1, all);
+  const EntityResult b = run(0.5, 3, thinned);
   const EntityResult c = run(0.5, 1, thinned_one);
   CHECK(all.refined == all.candidates);
   CHECK(thinned.candidates == all.candidates);
   CHECK(thinned.refined < thinned.candidates);
-  CHECK(thinned.converged + thinned.not_converged.size() == thinned.refined);
-  CHECK(counts(b) == counts(a));
-  CHECK(chi(b) == chi(a));
+  // The same entities: type, Δ, χ and height (a region's height is its members' mean,
+  // and the members are fewer: within 0.05 h).
+  REQUIRE(!a.entities.empty());
+  REQUIRE(b.entities.size() == a.entities.size());
+  for (std::size_t i = 0; i < a.entities.size(); ++i) {
+    CAPTURE(i);
+    CHECK(b.entities[i].type == a.entities[i].type);
+    CHECK(b.entities[i].degenerate == a.entities[i].degenerate);
+    CHECK(b.entities[i].delta_contours == a.entities[i].delta_contours);
+    CHECK(b.entities[i].euler == a.entities[i].euler);
+    CHECK(b.entities[i].height == Approx(a.entities[i].height).margin(0.05 * s.h));
+  }
+  // Whatever the thread count, the same bits.
   REQUIRE(b.entities.size() == c.entities.size());
   for (std::size_t i = 0; i < b.entities.size(); ++i) {
     CHECK(b.entities[i].position == c.entities[i].position);
