@@ -208,6 +208,7 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
   j.field("h_automatic", in.h_automatic).field("noise_sigma", in.noise_sigma).field("fit_spread", in.fit_spread);
   j.field("cutoff", in.surface->kernel().cutoff()).field("normals", in.normals_estimated ? "estimated" : "file");
   j.end_object();
+  write_cut_json(j, in);
   j.field("chord_tol", so.march.chord_tol).field("bias_correction", so.bias_correction);
   j.field("euler_characteristic", a.euler_characteristic).field("genus", a.genus);
   j.key("critical_points").begin_array();
@@ -509,6 +510,7 @@ int run_slice(const Args& args) {
       if (strict) throw InputError(file + ": " + in.size_warning + " (--strict)");
       warn(file + ": " + in.size_warning);
     }
+    if (!describe_cut(in).empty()) err << describe_cut(in) << "\n";
     require_closed(in);
     meter.update(job, "analysis");
     StageTimes timing = in.timing;
@@ -532,6 +534,9 @@ int run_slice(const Args& args) {
       zmin = std::max(a.entities.entities.front().height, samples.min.z());
       zmax = std::min(a.entities.entities.back().height, samples.max.z());
     }
+    // --cut: the print starts at the cut; below it lies the cap and the band where the
+    // surface rounds the cap's edge (core/planar_cut.hpp).
+    if (in.cut && in.cut->status == CutStatus::Ok) zmin = std::max(zmin, in.cut->z);
     const double z0 = vm.count("z-origin") ? z_origin : zmin;
     // G-code: a first layer of --first-layer-height, then --layer-height; each plane at the
     // middle of its layer (as PrusaSlicer slices).
@@ -550,6 +555,14 @@ int run_slice(const Args& args) {
       heights = resin_plane_heights(z0, zmax, resin.job);
     } else {
       heights = !explicit_planes.empty() ? explicit_planes : layer_heights(zmin, zmax, layer_height, z0);
+      if (!explicit_planes.empty() && in.cut && in.cut->status == CutStatus::Ok) {
+        const std::size_t before = heights.size();
+        heights.erase(std::remove_if(heights.begin(), heights.end(), [&](double z) { return z < in.cut->z; }),
+                      heights.end());
+        if (heights.size() < before)
+          warn(file + ": " + std::to_string(before - heights.size()) + " plane(s) of --planes lie below the cut (z = " +
+               shortest(in.cut->z) + " mm) and are not sliced");
+      }
     }
     std::vector<std::size_t> preview;  // checked before the slicing, which takes the time
     if (!fdm.preview_layers.empty()) preview = parse_preview_layers(fdm.preview_layers, heights.size());

@@ -34,7 +34,10 @@ po::options_description input_options_description(InputOptions& o) {
       "mls-h", po::value(&o.mls_h), "MLS Gaussian width h in mm (default: 2 x average spacing)")(
       "index", po::value(&o.index)->default_value("grid"),
       "neighbour search: grid (cell-sorted uniform grid) or kdtree (CGAL)")(
-      "threads", po::value(&o.threads), "worker threads of every stage (default: all cores)");
+      "threads", po::value(&o.threads), "worker threads of every stage (default: all cores)")(
+      "cut", po::value(&o.cut),
+      "keep what lies above a plane Z mm above the part's lowest point, closed there (a scan with no bottom); "
+      "auto: just above an open boundary in the part's lower half");
   return d;
 }
 
@@ -94,6 +97,81 @@ void check_options(const InputOptions& o) {
   if (o.index != "grid" && o.index != "kdtree") throw InputError("--index: '" + o.index + "', expected grid or kdtree");
   if (!o.format.empty() && !parse_point_format(o.format))
     throw InputError("--format: '" + o.format + "', expected ply, xyz, pwn or off");
+  if (!o.cut.empty() && o.cut != "auto") {
+    std::size_t used = 0;
+    double z = NAN;
+    try {
+      z = std::stod(o.cut, &used);
+    } catch (const std::exception&) {
+    }
+    if (used != o.cut.size() || !std::isfinite(z) || !(z > 0))
+      throw InputError("--cut: '" + o.cut + "', expected a height in mm above the part's lowest point, or auto");
+  }
+}
+
+std::string format_point(const Eigen::Vector3d& p) {
+  std::ostringstream m;
+  m << std::setprecision(4) << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return m.str();
+}
+
+// --cut's plane (f = z), or nullopt for --cut auto on a closed scan. Throws InputError
+// when --cut auto finds no cut that would close the scan, or a height is above the part.
+std::optional<double> cut_height(const PreparedInput& in, const InputOptions& o, const HeightFunction& f) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Eigen::Vector3d& p : in.cloud.points) lo = std::min(lo, f(p)), hi = std::max(hi, f(p));
+  if (o.cut != "auto") {
+    const double z = std::stod(o.cut), margin = kCutMargin * in.h;
+    if (!(lo + z < hi) || !(z > margin)) {
+      std::ostringstream m;
+      m << std::setprecision(4) << "--cut: " << z << " mm, expected a height between " << margin
+        << " mm (2 h: the cap lies that far below the cut) and the part's " << hi - lo
+        << " mm (above its lowest point), or auto";
+      throw InputError(m.str());
+    }
+    return lo + z;
+  }
+  if (!is_open(in.boundary)) return std::nullopt;
+  const AutoCut cut = auto_cut_height(in.cloud, in.boundary, f, MlsKernel{in.h}.cutoff(), in.h);
+  if (cut.status == AutoCutStatus::Ok) return cut.z;
+  std::ostringstream m;
+  m << std::setprecision(4) << in.path << ": --cut auto: the scan's open boundary (" << in.boundary.samples.size()
+    << " samples around " << format_point(in.boundary.centre) << " mm, z " << in.boundary.min.z() << " to "
+    << in.boundary.max.z() << ") ";
+  if (cut.status == AutoCutStatus::Elsewhere)
+    m << "does not lie in the lower half of the part (z " << lo << " to " << hi << "): no cut closes it";
+  else
+    m << "lies too close to the part's top (z " << hi << "): the cut, " << cut.z - in.boundary.max.z()
+      << " mm above the boundary (the MLS support and the cap's margin), would leave nothing";
+  m << "; fill the hole or scan the missing side";
+  throw InputError(m.str());
+}
+
+// --cut: the cloud cut at the plane and capped, the surface and the boundary made again
+// (h kept: the samples above the cut are the scan's own).
+template <class Rebuild>
+void apply_cut(PreparedInput& in, const InputOptions& o, Rebuild&& rebuild_surface) {
+  const HeightFunction f;  // the cut is horizontal, after the rotation options
+  const std::optional<double> z = cut_height(in, o, f);
+  in.cut_automatic = o.cut == "auto";
+  in.cut = PlanarCut{};
+  if (!z) return;
+  PlanarCut cut = cut_and_cap(*in.surface, f, *z, in.average_spacing);
+  if (cut.status != CutStatus::Ok) {
+    std::ostringstream m;
+    m << std::setprecision(4) << in.path << ": --cut " << o.cut << ": the plane z = " << *z << " mm ";
+    if (cut.status == CutStatus::NoCrossSection)
+      m << "meets no surface of the scan";
+    else
+      m << "meets the surface in " << cut.open_pieces << " piece(s) that do not close (an open boundary "
+        << "within reach of it?): cut a little higher";
+    throw InputError(m.str());
+  }
+  in.cloud = std::move(cut.cloud);
+  cut.cloud = PointCloud{};
+  in.cut = std::move(cut);
+  rebuild_surface();
+  in.boundary = find_open_boundary(in.cloud, *in.index, kBoundaryRadiusFactor * in.h, kBoundaryMaxGap, o.threads);
 }
 
 }  // namespace
@@ -161,7 +239,38 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
   }
   in.boundary = find_open_boundary(in.cloud, *in.index, kBoundaryRadiusFactor * in.h, kBoundaryMaxGap, o.threads);
   in.timing.emplace_back("boundary", timer.lap());
+  if (!o.cut.empty()) {
+    apply_cut(in, o, build_surface);
+    in.timing.emplace_back("cut", timer.lap());
+  }
   return in;
+}
+
+std::string describe_cut(const PreparedInput& in) {
+  if (!in.cut) return "";
+  const PlanarCut& c = *in.cut;
+  std::ostringstream m;
+  m << std::setprecision(4) << in.path << ": ";
+  if (c.status != CutStatus::Ok) {
+    m << "--cut auto: the scan is closed, nothing cut";
+    return m.str();
+  }
+  m << (in.cut_automatic ? "--cut auto" : "--cut") << ": cut at z = " << c.z << " mm, " << c.dropped
+    << " samples below it dropped, the cross-section (" << c.contours << " contour(s), " << c.cap_area
+    << " mm²) closed with " << c.cap_samples << " samples";
+  return m.str();
+}
+
+void write_cut_json(JsonWriter& j, const PreparedInput& in) {
+  if (!in.cut) return;
+  const PlanarCut& c = *in.cut;
+  j.key("cut").begin_object();
+  j.field("automatic", in.cut_automatic).field("applied", c.status == CutStatus::Ok);
+  if (c.status == CutStatus::Ok) {
+    j.field("z", c.z).field("dropped_samples", c.dropped).field("cap_samples", c.cap_samples);
+    j.field("contours", c.contours).field("cap_area_mm2", c.cap_area);
+  }
+  j.end_object();
 }
 
 bool is_open(const PreparedInput& in) { return is_open(in.boundary); }
@@ -169,10 +278,18 @@ bool is_open(const PreparedInput& in) { return is_open(in.boundary); }
 void require_closed(const PreparedInput& in) {
   if (!is_open(in)) return;
   std::ostringstream m;
-  m << std::setprecision(4) << in.path << ": the scan is not closed: " << in.boundary.samples.size()
-    << " samples lie on an open boundary around (" << in.boundary.centre.x() << ", " << in.boundary.centre.y() << ", "
-    << in.boundary.centre.z() << ") mm, z " << in.boundary.min.z() << " to " << in.boundary.max.z()
+  m << std::setprecision(4) << in.path << ": the scan is not closed";
+  if (in.cut && in.cut->status == CutStatus::Ok) m << " above the cut at z = " << in.cut->z << " mm";
+  m << ": " << in.boundary.samples.size() << " samples lie on an open boundary around "
+    << format_point(in.boundary.centre) << " mm, z " << in.boundary.min.z() << " to " << in.boundary.max.z()
     << "; mlslice slices closed surfaces only: fill the hole or scan the missing side";
+  // The way on for a scan with no bottom.
+  if (!in.cut) {
+    const AutoCut cut = auto_cut_height(in.cloud, in.boundary, HeightFunction{}, MlsKernel{in.h}.cutoff(), in.h);
+    if (cut.status == AutoCutStatus::Ok)
+      m << ", or cut it off with --cut auto (it lies in the part's lower half: the cut would be at z = " << cut.z
+        << " mm)";
+  }
   throw InputError(m.str());
 }
 

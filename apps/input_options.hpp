@@ -11,6 +11,8 @@
 
 #include "core/mls_surface.hpp"
 #include "core/open_boundary.hpp"
+#include "core/planar_cut.hpp"
+#include "io/json_writer.hpp"
 #include "io/point_cloud_normals.hpp"
 #include "io/point_format.hpp"
 
@@ -41,6 +43,10 @@ struct InputOptions {
   std::string normal_fit = "jet";  // jet | pca
   double mls_h = 0.0;              // 0: automatic
   std::string index = "grid";      // grid | kdtree
+  // --cut: "" (none), "auto", or a height in mm above the part's lowest point (PrusaSlicer's
+  // meaning, which lays the part on the bed first): keep what lies above it, closed by a cap
+  // (core/planar_cut.hpp).
+  std::string cut;
   // --threads: the one thread count of a run. Every parallel stage takes it from here:
   // the input stages (normals, spacing, noise, open-boundary test), the Morse analysis,
   // slicing, toolpaths and hatching. 0: all cores.
@@ -74,18 +80,30 @@ struct PreparedInput {
   std::string index_kind = "grid";
   std::unique_ptr<SpatialIndex> index;
   std::unique_ptr<MlsSurface> surface;
-  OpenBoundary boundary;  // samples on an open boundary of the scan
+  OpenBoundary boundary;  // samples on an open boundary of the scan (after the cut, if any)
+  // --cut: what was cut (status Ok), or nothing (--cut auto on a closed scan: status
+  // NoCrossSection, z unset). `cut_automatic`: the height came from --cut auto.
+  std::optional<PlanarCut> cut;
+  bool cut_automatic = false;
   StageTimes timing;
 };
 
 // Throws InputError (bad file or option value) with a message naming the file.
 PreparedInput prepare_input(const std::string& path, const InputOptions& options);
 
+// --cut's outcome in one line for stderr ("" without --cut): where it cut, what it dropped
+// and added, or that --cut auto found the scan closed.
+std::string describe_cut(const PreparedInput& in);
+
+// The report's "cut" object (nothing without --cut).
+void write_cut_json(JsonWriter& j, const PreparedInput& in);
+
 // Whether the scan has an open boundary (kOpenBoundaryMinSamples or more samples on it).
 bool is_open(const PreparedInput& in);
 
 // Throws InputError naming the file and where its open boundary lies if the scan is open:
-// the topology guarantee, and the slicing, need a closed surface.
+// the topology guarantee, and the slicing, need a closed surface. When --cut auto would
+// close it (the boundary lies in the part's lower half), the message says so.
 void require_closed(const PreparedInput& in);
 
 }  // namespace mlslice

@@ -294,6 +294,11 @@ int prepare(int argc, char** argv) {
   const int layers = std::stoi(arg(argc, argv, "--layers", "100"));
   const double diagonal = std::stod(arg(argc, argv, "--diagonal", "150"));
   const bool normals = !flag(argc, argv, "--no-normals");
+  // A scan with no bottom, as taken on a turntable or a table: the samples below the plane
+  // through the height fraction F (of the part's, from its lowest point), tilted by T
+  // degrees about x (rising with y), are not written. The truth is the closed mesh's.
+  const double open_below = std::stod(arg(argc, argv, "--open-below", "-1"));
+  const double open_tilt = std::stod(arg(argc, argv, "--open-tilt", "0"));
   Mesh mesh = read_mesh(mesh_path);
   scale_to(mesh, diagonal);
   // Truth: closedness, components, χ = V - E + F, genus = (2C - χ) / 2.
@@ -335,12 +340,13 @@ int prepare(int argc, char** argv) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> g(0, noise * diagonal);
-  std::ofstream ply(out + ".ply");
-  ply.precision(9);
-  ply << "ply\nformat ascii 1.0\nelement vertex " << n
-      << "\nproperty double x\nproperty double y\nproperty double z\n";
-  if (normals) ply << "property double nx\nproperty double ny\nproperty double nz\n";
-  ply << "end_header\n";
+  const double cy = (box.ymin() + box.ymax()) / 2, slope = std::tan(open_tilt * 3.14159265358979323846 / 180);
+  auto removed = [&](const Point& p) {
+    return open_below >= 0 && p.z() < box.zmin() + open_below * (box.zmax() - box.zmin()) + slope * (p.y() - cy);
+  };
+  std::ostringstream rows;
+  rows.precision(9);
+  std::size_t written = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t f =
         std::min<std::size_t>(faces.size() - 1, std::lower_bound(cumulative.begin(), cumulative.end(), u(rng) * total) -
@@ -351,22 +357,37 @@ int prepare(int argc, char** argv) {
     const double r1 = std::sqrt(u(rng)), r2 = u(rng);
     Point p = a + (b - a) * (r1 * (1 - r2)) + (c - a) * (r1 * r2);
     if (noise > 0) p = p + Vector(g(rng), g(rng), g(rng));
-    ply << p.x() << " " << p.y() << " " << p.z();
+    if (removed(p)) continue;
+    ++written;
+    rows << p.x() << " " << p.y() << " " << p.z();
     if (normals) {
       Vector nv = CGAL::cross_product(b - a, c - a);
       nv = nv / std::sqrt(nv.squared_length());
-      ply << " " << nv.x() << " " << nv.y() << " " << nv.z();
+      rows << " " << nv.x() << " " << nv.y() << " " << nv.z();
     }
-    ply << "\n";
+    rows << "\n";
   }
-  std::printf("{\"closed\": %s, \"components\": %zu, \"euler\": %ld, \"genus\": %ld, \"faces\": %zu}\n",
-              closed ? "true" : "false", components, chi, genus, static_cast<std::size_t>(mesh.number_of_faces()));
+  std::ofstream ply(out + ".ply");
+  ply << "ply\nformat ascii 1.0\nelement vertex " << written
+      << "\nproperty double x\nproperty double y\nproperty double z\n";
+  if (normals) ply << "property double nx\nproperty double ny\nproperty double nz\n";
+  ply << "end_header\n" << rows.str();
+  std::printf("{\"closed\": %s, \"components\": %zu, \"euler\": %ld, \"genus\": %ld, \"faces\": %zu, \"points\": %zu}\n",
+              closed ? "true" : "false", components, chi, genus, static_cast<std::size_t>(mesh.number_of_faces()),
+              written);
   return 0;
 }
 
-int compare_cli(char** argv) {
-  const std::vector<SliceLayer> truth = read_slices(argv[2]), got = read_cli(argv[3]);
-  print_comparison(compare(truth, got, diagonal_of(truth)), truth.size(), "");
+// `from`: only the truth's layers at or above this height are compared (a part cut with
+// --cut starts there); the diagonal stays the whole part's.
+int compare_cli(int argc, char** argv) {
+  std::vector<SliceLayer> truth = read_slices(argv[2]);
+  const std::vector<SliceLayer> got = read_cli(argv[3]);
+  const double diagonal = diagonal_of(truth);
+  const double from = std::stod(arg(argc, argv, "--from", "-1e300"));
+  truth.erase(std::remove_if(truth.begin(), truth.end(), [&](const SliceLayer& l) { return l.z < from; }),
+              truth.end());
+  print_comparison(compare(truth, got, diagonal), truth.size(), "");
   return 0;
 }
 
@@ -416,10 +437,11 @@ int poisson(char** argv) {
 int main(int argc, char** argv) {
   const std::string usage =
       "usage: mlslice_corpus prepare MESH.stl OUT [--points N] [--noise F] [--seed S] [--no-normals] [--layers L]\n"
-      "       mlslice_corpus compare OUT.slices.txt LAYERS.cli\n"
+      "                              [--open-below F] [--open-tilt DEG]\n"
+      "       mlslice_corpus compare OUT.slices.txt LAYERS.cli [--from Z]\n"
       "       mlslice_corpus poisson OUT.ply OUT.slices.txt\n";
   if (argc >= 4 && std::strcmp(argv[1], "prepare") == 0) return prepare(argc, argv);
-  if (argc == 4 && std::strcmp(argv[1], "compare") == 0) return compare_cli(argv);
+  if ((argc == 4 || argc == 6) && std::strcmp(argv[1], "compare") == 0) return compare_cli(argc, argv);
   if (argc == 4 && std::strcmp(argv[1], "poisson") == 0) return poisson(argv);
   std::fputs(usage.c_str(), stderr);
   return 1;

@@ -20,6 +20,7 @@ add_library(mlslice_core
   surface_fit.cpp
   sample_parts.cpp
   open_boundary.cpp
+  planar_cut.cpp
   polygon_crossing.cpp
   print_path.cpp
   random.cpp

@@ -74,6 +74,7 @@ add_executable(mlslice_cli_tests
   apps/cli_batch_test.cpp
   apps/cli_commands_test.cpp
   apps/cli_corpus_test.cpp
+  apps/cli_cut_test.cpp
   apps/cli_gcode_test.cpp
   apps/cli_sl1_test.cpp
   apps/cli_sls_test.cpp

@@ -156,7 +156,11 @@ TEST_CASE("an open scan (a sphere with its cap below z = -5 missing): analyze an
     CAPTURE(normals);
     const auto f = d.write(normals ? "open.xyz" : "open-points.xyz", xyz_rows(open, normals));
     const std::string head = "error: " + f + ": the scan is not closed: ";
-    const std::string tail = "; mlslice slices closed surfaces only: fill the hole or scan the missing side\n";
+    // The rim lies in the sphere's lower half: the message names --cut auto and where it
+    // would cut (the rim's top, about -4.9, plus 5 h).
+    const std::string middle = "; mlslice slices closed surfaces only: fill the hole or scan the missing side, or cut "
+                               "it off with --cut auto (it lies in the part's lower half: the cut would be at z = ";
+    const std::string tail = " mm)\n";
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"slice", f, "-o", d.file("open.cli")},
           std::vector<std::string>{"analyze", f, "--json", d.file("open.json")}}) {
@@ -166,6 +170,11 @@ TEST_CASE("an open scan (a sphere with its cap below z = -5 missing): analyze an
       REQUIRE(r.err.size() > head.size() + tail.size());
       CHECK(r.err.compare(0, head.size(), head) == 0);
       CHECK(r.err.compare(r.err.size() - tail.size(), tail.size(), tail) == 0);
+      const auto mid = r.err.find(middle);
+      REQUIRE(mid != std::string::npos);
+      const double cut = std::stod(r.err.substr(mid + middle.size()));
+      CHECK(cut > -4.8);
+      CHECK(cut < -1.0);
       CHECK(r.err.find(" samples lie on an open boundary around (") != std::string::npos);
       // The rim's height range starts at the cut.
       const auto at = r.err.find(" mm, z ");

@@ -6,6 +6,7 @@
 // which is why these checks are the ones that hold today, not the targets.
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -48,17 +49,26 @@ struct Prepared {
   std::string cloud, truth, slices, planes;
 };
 
-Prepared prepare(TempDir& d, const std::string& part) {
-  const std::string base = d.file(part);
-  const auto r = run_program(MLSLICE_CORPUS_TOOL, {"prepare", std::string(MLSLICE_TESTS_DIR) + "/data/corpus/" + part +
-                                                                      ".stl",
-                                                   base, "--points", "20000", "--seed", "1"});
+Prepared prepare(TempDir& d, const std::string& part, const std::vector<std::string>& more = {},
+                 const std::string& name = "") {
+  const std::string base = d.file(name.empty() ? part : name);
+  std::vector<std::string> args{"prepare", std::string(MLSLICE_TESTS_DIR) + "/data/corpus/" + part + ".stl", base,
+                                "--points", "20000", "--seed", "1"};
+  args.insert(args.end(), more.begin(), more.end());
+  const auto r = run_program(MLSLICE_CORPUS_TOOL, args);
   REQUIRE(r.status == 0);
   Prepared p{base + ".ply", slurp(base + ".truth.json"), base + ".slices.txt", ""};
   const std::size_t at = p.truth.find("\"planes\": [");
   REQUIRE(at != std::string::npos);
   p.planes = p.truth.substr(at + 11, p.truth.find(']', at) - at - 11);
   return p;
+}
+
+// A number after `"key": ` in a JSON text.
+double json_number(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\": ");
+  REQUIRE(at != std::string::npos);
+  return std::atof(json.c_str() + at + key.size() + 4);
 }
 
 }  // namespace
@@ -137,4 +147,54 @@ TEST_CASE("real parts at 20k points: a blade tapering to a 0.3 mm edge is not an
   const auto r = run_mlslice({"info", p.cloud, "--threads", "2"});
   REQUIRE(r.status == 0);
   CHECK(r.out.find("boundary    closed (0 samples") != std::string::npos);
+}
+
+TEST_CASE("real parts at 20k points: a scan with no bottom, cut with --cut auto, slices as the closed part above the cut",
+          "[cli][corpus][cut]") {
+  // The samples below 10 % of the height are removed (flat), or below a plane through that
+  // height tilted 10 degrees (as a turntable or table scan has none there); the closed
+  // part's samples (the same seed: a superset) are sliced at the same planes without a cut.
+  const std::string part = GENERATE(as<std::string>{}, "lowpoly", "chamfers");
+  const bool tilted = GENERATE(false, true);
+  CAPTURE(part, tilted);
+  TempDir d;
+  std::vector<std::string> open{"--open-below", "0.1"};
+  if (tilted) open.insert(open.end(), {"--open-tilt", "10"});
+  const Prepared p = prepare(d, part, open, "open");
+  const Prepared closed = prepare(d, part, {}, "closed");
+  // Without --cut the scan is refused, and the message names the way on.
+  const auto refused = run_mlslice({"slice", p.cloud, "-o", d.file("refused.cli")});
+  CHECK(refused.status == 1);
+  CHECK(refused.err.find("the scan is not closed") != std::string::npos);
+  CHECK(refused.err.find(", or cut it off with --cut auto (it lies in the part's lower half: the cut would be at z = ") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(d.file("refused.cli")));
+  const auto r = run_mlslice({"slice", p.cloud, "-o", d.file("open.cli"), "--planes", p.planes, "--cut", "auto",
+                              "--report", d.file("r.json"), "--threads", "2", "--progress", "none"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find(": --cut auto: cut at z = ") != std::string::npos);
+  const std::string report = slurp(d.file("r.json"));
+  const std::string cut_object = report.substr(report.find("\"cut\": {"));
+  CHECK(cut_object.find("\"applied\": true") < cut_object.find('}'));
+  const double cut = json_number(cut_object, "z");
+  const std::string from = std::to_string(cut);
+  const auto got = run_program(MLSLICE_CORPUS_TOOL, {"compare", p.slices, d.file("open.cli"), "--from", from});
+  REQUIRE(got.status == 0);
+  CAPTURE(got.out);
+  // Every layer above the cut has the closed part's exact count (measured: all of them on
+  // both parts, flat and tilted, at 20k and 100k points: docs/input.md).
+  CHECK(json_number(got.out, "exact_layers") == json_number(got.out, "layers"));
+  CHECK(json_number(got.out, "layers") >= 35);
+  for (const auto& l : layer_statuses(report)) CHECK(l.second != "mismatch");
+  // And as close to the truth as the closed part's own layers: within 0.1 % of the
+  // diagonal of them (measured: chamfers flat 1.83 % against 3.30 % closed, tilted 3.32 %
+  // against 3.30 %; lowpoly 1.64 % both).
+  const auto c = run_mlslice({"slice", closed.cloud, "-o", d.file("closed.cli"), "--planes", p.planes, "--threads", "2",
+                              "--progress", "none"});
+  REQUIRE(c.status == 0);
+  const auto ref = run_program(MLSLICE_CORPUS_TOOL, {"compare", p.slices, d.file("closed.cli"), "--from", from});
+  REQUIRE(ref.status == 0);
+  CAPTURE(ref.out);
+  CHECK(json_number(got.out, "max_over_diagonal") <= json_number(ref.out, "max_over_diagonal") + 1e-3);
 }
