@@ -100,15 +100,66 @@ std::vector<Eigen::Vector3d> dense_loop_seeds(const std::vector<LevelLoop>& loop
   return seeds;
 }
 
+// Whether a marched contour passes near the loop (within kLoopMatchFactor h at one of 16
+// points along it).
+bool loop_near_contour(const LevelLoop& l, const Contour& c, double h) {
+  const std::size_t stride = std::max<std::size_t>(1, l.points.size() / 16);
+  for (std::size_t i = 0; i < l.points.size(); i += stride)
+    if (distance_to_contour(c, l.points[i]) < kLoopMatchFactor * h) return true;
+  return false;
+}
+
+// A loop marching did not follow (it broke off where the MLS zero set has a gap wider than
+// its leaps, at a corner of three faces next to a flat face, measured on the corpus's
+// low-poly knob 0.55 mm above the grip's underside), taken point by point onto plane ∩
+// surface: each loop point refined within the plane (refine_on_plane), kept where it
+// lands within kBridgeReach h of the loop point (the loop lies within a grid cell,
+// 0.75 h, of the zero set), the loop point itself elsewhere. A loop is taken only if at
+// least kBridgeRefined of its points refine so, and it is at least kBridgeMinLength h
+// long: the combinatorial surface's loops with no MLS zero set under them (between the
+// letters of a text, a few cells across) refine nowhere or are short, and are left out.
+constexpr double kBridgeReach = 1.0;
+constexpr double kBridgeRefined = 0.7;
+constexpr double kBridgeMinLength = 8.0;
+
+bool bridge_loop(const MlsSurface& surface, const SlicePlane& plane, const LevelLoop& l, Contour& out) {
+  const double h = surface.h();
+  if (l.length < kBridgeMinLength * h || l.points.size() < 8) return false;
+  out = Contour{};
+  std::size_t refined = 0;
+  for (const Eigen::Vector3d& p : l.points) {
+    const PlanePoint q = refine_on_plane(surface, plane, p);
+    const bool on = q.status == PlanePointStatus::Ok && (q.x - p).norm() < kBridgeReach * h;
+    refined += on;
+    out.points.push_back(on ? q.x : plane.f.onto(p, plane.height));
+  }
+  if (static_cast<double>(refined) < kBridgeRefined * static_cast<double>(l.points.size())) return false;
+  out.status = ContourStatus::Closed;
+  for (std::size_t i = 0; i < out.points.size(); ++i)
+    out.length += (out.points[(i + 1) % out.points.size()] - out.points[i]).norm();
+  return true;
+}
+
+// Every loop of at least kBridgeMinLength h that no contour of `contours` follows, bridged
+// (bridge_loop) and appended to `contours`; returns how many.
+std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane& plane,
+                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours) {
+  const double h = surface.h();
+  std::vector<Contour> bridged;
+  for (const LevelLoop& l : loops) {
+    if (std::any_of(contours.begin(), contours.end(), [&](const Contour& c) { return loop_near_contour(l, c, h); }))
+      continue;
+    Contour c;
+    if (bridge_loop(surface, plane, l, c)) bridged.push_back(std::move(c));
+  }
+  for (Contour& c : bridged) contours.push_back(std::move(c));
+  return bridged.size();
+}
+
 // Where the marched contours and the combinatorial loops part: loops no contour passes
 // near, contours near no loop (within kLoopMatchFactor h), worded for the report.
 std::string loop_disagreement(const std::vector<LevelLoop>& loops, const std::vector<Contour>& contours, double h) {
-  auto near = [&](const LevelLoop& l, const Contour& c) {
-    const std::size_t stride = std::max<std::size_t>(1, l.points.size() / 16);
-    for (std::size_t i = 0; i < l.points.size(); i += stride)
-      if (distance_to_contour(c, l.points[i]) < kLoopMatchFactor * h) return true;
-    return false;
-  };
+  auto near = [&](const LevelLoop& l, const Contour& c) { return loop_near_contour(l, c, h); };
   std::ostringstream w;
   for (std::size_t k = 0; k < loops.size(); ++k) {
     if (std::any_of(contours.begin(), contours.end(), [&](const Contour& c) { return near(loops[k], c); })) continue;
@@ -306,8 +357,17 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       layer.status = LayerStatus::Recovered;
       w << "; recovered with seeds all along the loops";
     } else {
-      layer.status = LayerStatus::Mismatch;
-      w << "; " << again.size() << " with seeds all along the loops" << loop_disagreement(loops, again, h);
+      const std::size_t marched = again.size();
+      const std::size_t bridged = bridge_unfollowed_loops(surface, plane, loops, again);
+      if (bridged > 0) w << "; " << bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
+      if (static_cast<int>(again.size()) == layer.zeta) {
+        layer.status = LayerStatus::Recovered;
+        w << "; recovered";
+      } else {
+        layer.status = LayerStatus::Mismatch;
+        w << "; " << marched << " with seeds all along the loops" << (bridged > 0 ? " (before the bridged)" : "")
+          << loop_disagreement(loops, again, h);
+      }
     }
     layer.warnings.push_back(w.str());
     contours = std::move(again);

@@ -198,3 +198,35 @@ TEST_CASE("real parts at 20k points: a scan with no bottom, cut with --cut auto,
   CAPTURE(ref.out);
   CHECK(json_number(got.out, "max_over_diagonal") <= json_number(ref.out, "max_over_diagonal") + 1e-3);
 }
+
+TEST_CASE("real parts at 100k points: a contour marching breaks off is taken from the surface's loop",
+          "[cli][corpus][slow]") {
+  // The low-poly knob at 100k points: 0.55 mm above the grip's flat underside the MLS zero
+  // set has gaps wider than the marching's leaps at the octagon's corners, and its 274 mm
+  // outline was lost (0 contours, the worst distance the whole diagonal). Its loop on the
+  // combinatorial surface, refined onto plane ∩ surface point by point (core/slicer.cpp,
+  // bridge_loop), gives it back: measured 99 exact layers, the worst 1.08 % of the diagonal.
+  TempDir d;
+  const std::string base = d.file("lowpoly");
+  const auto prep = run_program(MLSLICE_CORPUS_TOOL, {"prepare", std::string(MLSLICE_TESTS_DIR) + "/data/corpus/lowpoly.stl",
+                                                      base, "--points", "100000", "--seed", "1"});
+  REQUIRE(prep.status == 0);
+  const std::string truth = slurp(base + ".truth.json");
+  const std::size_t at = truth.find("\"planes\": [");
+  const std::string planes = truth.substr(at + 11, truth.find(']', at) - at - 11);
+  const auto r = run_mlslice({"slice", base + ".ply", "-o", d.file("l.cli"), "--planes", planes, "--report",
+                              d.file("r.json"), "--threads", "2", "--progress", "none"});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("1 loop(s) where marching broke off taken onto the MLS zero set point by point") != std::string::npos);
+  const auto c = run_program(MLSLICE_CORPUS_TOOL, {"compare", base + ".slices.txt", d.file("l.cli")});
+  REQUIRE(c.status == 0);
+  CAPTURE(c.out);
+  CHECK(json_number(c.out, "exact_layers") >= 99);
+  CHECK(json_number(c.out, "max_over_diagonal") < 0.015);
+  // No layer certified ok with a wrong count.
+  const std::vector<int> counts = int_list(truth, "contours");
+  const auto layers = layer_statuses(slurp(d.file("r.json")));
+  REQUIRE(layers.size() == counts.size());
+  for (std::size_t k = 0; k < layers.size(); ++k)
+    if (layers[k].second == "ok") CHECK(layers[k].first == counts[k]);
+}
