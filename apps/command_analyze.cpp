@@ -43,6 +43,7 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
   j.field("file", in.path);
   j.field("points", in.cloud.size());
   j.field("h", in.h);
+  write_stray_json(j, in);
   write_cut_json(j, in);
   j.field("average_spacing", in.average_spacing);
   j.field("persistence", persistence);
@@ -210,6 +211,7 @@ int run_analyze(const Args& args) {
   Timer total;
   PreparedInput in = prepare_input(file, input);
   if (!in.size_warning.empty()) std::cerr << "warning: " << file << ": " << in.size_warning << "\n";
+  for (const std::string& w : stray_warnings(in)) std::cerr << "warning: " << file << ": " << w << "\n";
   if (!describe_cut(in).empty()) std::cerr << describe_cut(in) << "\n";
   require_closed(in);
   MorseOptions mo;

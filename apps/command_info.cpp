@@ -91,6 +91,7 @@ void print_json(const PreparedInput& in, const ProbeReport& probe, double total)
   j.field("h_automatic", in.h_automatic);
   if (in.h_automatic) j.field("noise_sigma", in.noise_sigma).field("fit_spread", in.fit_spread);
   j.field("cutoff", in.surface->kernel().cutoff());
+  write_stray_json(j, in);
   write_cut_json(j, in);
   j.key("boundary").begin_object();
   j.field("closed", !is_open(in)).field("open_boundary_samples", in.boundary.samples.size());
@@ -178,6 +179,7 @@ int run_info(const Args& args) {
   Timer total;
   PreparedInput in = prepare_input(file, input);
   if (!in.size_warning.empty()) std::cerr << "warning: " << file << ": " << in.size_warning << "\n";
+  for (const std::string& w : stray_warnings(in)) std::cerr << "warning: " << file << ": " << w << "\n";
   if (!describe_cut(in).empty()) std::cerr << describe_cut(in) << "\n";
   Timer t;
   const ProbeReport probe = probe_projection(in, probes);

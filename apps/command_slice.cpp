@@ -208,6 +208,7 @@ void write_report(const std::string& path, const PreparedInput& in, const MorseA
   j.field("h_automatic", in.h_automatic).field("noise_sigma", in.noise_sigma).field("fit_spread", in.fit_spread);
   j.field("cutoff", in.surface->kernel().cutoff()).field("normals", in.normals_estimated ? "estimated" : "file");
   j.end_object();
+  write_stray_json(j, in);
   write_cut_json(j, in);
   j.field("chord_tol", so.march.chord_tol).field("bias_correction", so.bias_correction);
   j.field("euler_characteristic", a.euler_characteristic).field("genus", a.genus);
@@ -510,6 +511,7 @@ int run_slice(const Args& args) {
       if (strict) throw InputError(file + ": " + in.size_warning + " (--strict)");
       warn(file + ": " + in.size_warning);
     }
+    for (const std::string& w : stray_warnings(in)) warn(file + ": " + w);
     if (!describe_cut(in).empty()) err << describe_cut(in) << "\n";
     require_closed(in);
     meter.update(job, "analysis");

@@ -1,12 +1,14 @@
 #include "apps/input_options.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
 #include "apps/timer.hpp"
 #include "core/input_error.hpp"
+#include "core/morse_analysis.hpp"
 #include "core/noise_estimate.hpp"
 #include "core/surface_fit.hpp"
 #include "core/spatial_sort.hpp"
@@ -37,7 +39,9 @@ po::options_description input_options_description(InputOptions& o) {
       "threads", po::value(&o.threads), "worker threads of every stage (default: all cores)")(
       "cut", po::value(&o.cut),
       "keep what lies above a plane Z mm above the part's lowest point, closed there (a scan with no bottom); "
-      "auto: just above an open boundary in the part's lower half");
+      "auto: just above an open boundary in the part's lower half")(
+      "keep-small-parts", po::bool_switch(&o.keep_small_parts),
+      "slice small clusters of samples (under 1 % of the largest part's) as parts instead of dropping them");
   return d;
 }
 
@@ -147,6 +151,22 @@ std::optional<double> cut_height(const PreparedInput& in, const InputOptions& o,
   throw InputError(m.str());
 }
 
+// Outliers, and small clusters unless --keep-small-parts, dropped from the cloud and the
+// surface made again without them.
+template <class Rebuild>
+void drop_stray_samples(PreparedInput& in, const InputOptions& o, Rebuild&& rebuild_surface) {
+  in.stray = find_stray_samples(*in.surface, kSamplePartsRadius * in.h);
+  in.small_clusters_kept = o.keep_small_parts;
+  std::vector<std::uint32_t> drop = in.stray.outliers;
+  if (!o.keep_small_parts) {
+    drop.insert(drop.end(), in.stray.cluster_samples.begin(), in.stray.cluster_samples.end());
+    std::sort(drop.begin(), drop.end());
+  }
+  if (drop.empty()) return;
+  in.cloud = without_samples(in.cloud, drop);
+  rebuild_surface();
+}
+
 // --cut: the cloud cut at the plane and capped, the surface and the boundary made again
 // (h kept: the samples above the cut are the scan's own).
 template <class Rebuild>
@@ -228,6 +248,8 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& o) {
   in.index_kind = o.index;
   build_surface();
   in.timing.emplace_back("index", timer.lap());
+  drop_stray_samples(in, o, build_surface);
+  in.timing.emplace_back("stray", timer.lap());
   if (in.h_automatic) {
     in.noise_sigma = estimate_noise(*in.surface, kNoiseProbes, o.threads).sigma;
     in.fit_spread = measure_surface_fit(*in.surface, kFitProbes, o.threads).spread;
@@ -259,6 +281,43 @@ std::string describe_cut(const PreparedInput& in) {
     << " samples below it dropped, the cross-section (" << c.contours << " contour(s), " << c.cap_area
     << " mm²) closed with " << c.cap_samples << " samples";
   return m.str();
+}
+
+std::vector<std::string> stray_warnings(const PreparedInput& in) {
+  std::vector<std::string> out;
+  const StraySamples& s = in.stray;
+  if (!s.outliers.empty()) {
+    std::ostringstream m;
+    m << std::setprecision(4) << s.outliers.size() << " outlier sample(s) dropped (fewer than " << kMinSupport
+      << " other samples within " << MlsKernel{in.h}.cutoff() << " mm, the MLS kernel's reach)";
+    out.push_back(m.str());
+  }
+  if (!s.small_clusters.empty()) {
+    std::ostringstream m;
+    m << std::setprecision(4) << s.small_clusters.size() << " small cluster(s) of samples (under "
+      << 100 * kSmallPartFraction << " % of the largest part's) " << (in.small_clusters_kept ? "kept as parts" : "not sliced")
+      << ": ";
+    for (std::size_t k = 0; k < s.small_clusters.size() && k < 3; ++k)
+      m << (k ? ", " : "") << s.small_clusters[k].samples << " samples around " << format_point(s.small_clusters[k].centre)
+        << " mm";
+    if (s.small_clusters.size() > 3) m << ", ...";
+    m << (in.small_clusters_kept ? " (--keep-small-parts)" : "; --keep-small-parts slices them");
+    out.push_back(m.str());
+  }
+  return out;
+}
+
+void write_stray_json(JsonWriter& j, const PreparedInput& in) {
+  j.key("stray").begin_object();
+  j.field("outliers_dropped", in.stray.outliers.size()).field("small_clusters_kept", in.small_clusters_kept);
+  j.key("small_clusters").begin_array();
+  for (const SampleCluster& c : in.stray.small_clusters) {
+    j.begin_object();
+    j.field("samples", c.samples).field("centre", c.centre).field("min", c.box.min).field("max", c.box.max);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
 }
 
 void write_cut_json(JsonWriter& j, const PreparedInput& in) {

@@ -12,6 +12,7 @@
 #include "core/mls_surface.hpp"
 #include "core/open_boundary.hpp"
 #include "core/planar_cut.hpp"
+#include "core/stray_samples.hpp"
 #include "io/json_writer.hpp"
 #include "io/point_cloud_normals.hpp"
 #include "io/point_format.hpp"
@@ -47,6 +48,9 @@ struct InputOptions {
   // meaning, which lays the part on the bed first): keep what lies above it, closed by a cap
   // (core/planar_cut.hpp).
   std::string cut;
+  // --keep-small-parts: small clusters of samples (core/stray_samples.hpp) are sliced as
+  // parts instead of dropped. Outliers are dropped either way.
+  bool keep_small_parts = false;
   // --threads: the one thread count of a run. Every parallel stage takes it from here:
   // the input stages (normals, spacing, noise, open-boundary test), the Morse analysis,
   // slicing, toolpaths and hatching. 0: all cores.
@@ -80,6 +84,10 @@ struct PreparedInput {
   std::string index_kind = "grid";
   std::unique_ptr<SpatialIndex> index;
   std::unique_ptr<MlsSurface> surface;
+  // Outliers and small clusters found (core/stray_samples.hpp); the outliers, and the
+  // clusters unless `small_clusters_kept`, are no longer in `cloud`.
+  StraySamples stray;
+  bool small_clusters_kept = false;
   OpenBoundary boundary;  // samples on an open boundary of the scan (after the cut, if any)
   // --cut: what was cut (status Ok), or nothing (--cut auto on a closed scan: status
   // NoCrossSection, z unset). `cut_automatic`: the height came from --cut auto.
@@ -94,6 +102,13 @@ PreparedInput prepare_input(const std::string& path, const InputOptions& options
 // --cut's outcome in one line for stderr ("" without --cut): where it cut, what it dropped
 // and added, or that --cut auto found the scan closed.
 std::string describe_cut(const PreparedInput& in);
+
+// The outliers dropped and the small clusters dropped or kept, one warning each ("" for
+// none), without the file's name.
+std::vector<std::string> stray_warnings(const PreparedInput& in);
+
+// The report's "stray" object.
+void write_stray_json(JsonWriter& j, const PreparedInput& in);
 
 // The report's "cut" object (nothing without --cut).
 void write_cut_json(JsonWriter& j, const PreparedInput& in);

@@ -29,6 +29,7 @@ add_library(mlslice_core
   saddle_contours.cpp
   slicer.cpp
   spatial_sort.cpp
+  stray_samples.cpp
   uniform_grid_index.cpp
   validate_cloud.cpp
 )

@@ -78,6 +78,7 @@ add_executable(mlslice_cli_tests
   apps/cli_gcode_test.cpp
   apps/cli_sl1_test.cpp
   apps/cli_sls_test.cpp
+  apps/cli_stray_test.cpp
   support/run_command.cpp
 )
 target_link_libraries(mlslice_cli_tests PRIVATE mlslice_core mlslice_test_main)
