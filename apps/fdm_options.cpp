@@ -54,11 +54,15 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "retract-before-travel", po::value(&g.retract_before_travel)->default_value(2.0), "mm, shorter travels keep")(
       "travel-speed", po::value(&g.travel_speed)->default_value(130.0), "mm/s")(
       "perimeter-speed", po::value(&g.perimeter_speed)->default_value(45.0), "mm/s")(
-      "external-perimeter-speed", po::value(&g.external_perimeter_speed)->default_value(25.0), "mm/s")(
+      "external-perimeter-speed", po::value(&o.external_perimeter_speed)->default_value("25"),
+      "mm/s, or a percentage of --perimeter-speed (50%)")(
       "infill-speed", po::value(&g.infill_speed)->default_value(80.0), "mm/s")(
-      "solid-infill-speed", po::value(&g.solid_infill_speed)->default_value(20.0), "mm/s")(
-      "top-solid-infill-speed", po::value(&g.top_solid_infill_speed)->default_value(15.0), "mm/s")(
-      "first-layer-speed", po::value(&g.first_layer_speed)->default_value(30.0), "mm/s")(
+      "solid-infill-speed", po::value(&o.solid_infill_speed)->default_value("20"),
+      "mm/s, or a percentage of --infill-speed")(
+      "top-solid-infill-speed", po::value(&o.top_solid_infill_speed)->default_value("15"),
+      "mm/s, or a percentage of --solid-infill-speed")(
+      "first-layer-speed", po::value(&o.first_layer_speed)->default_value("30"),
+      "mm/s (at most each feature's speed), or a percentage of each feature's speed")(
       "gcode-flavor", po::value(&o.gcode_flavor)->default_value("marlin"), "marlin, reprap or klipper")(
       "use-relative-e-distances", po::bool_switch(&g.relative_e), "M83 relative E")(
       "start-gcode", po::value(&o.start_gcode_file), "start template file ({temperature} ...)")(
@@ -96,6 +100,29 @@ double parse_number(const std::string& option, const std::string& text) {
   if (used == 0 || used != text.size() || !std::isfinite(v))
     throw InputError("--" + option + ": expected a number, got '" + text + "'");
   return v;
+}
+
+// A speed in mm/s, or PrusaSlicer's "NN%" of `base` (mm/s). Throws InputError naming the
+// option and the value.
+double speed_or_percent(const std::string& option, const std::string& value, double base) {
+  std::string v = value;
+  const bool percent = !v.empty() && v.back() == '%';
+  if (percent) v.pop_back();
+  const double x = parse_number(option, v);
+  if (!(x > 0)) throw InputError("--" + option + ": '" + value + "', expected a positive speed in mm/s or a percentage");
+  return percent ? x / 100.0 * base : x;
+}
+
+// The speeds PrusaSlicer lets be percentages of others, resolved in its order (the top
+// solid infill's base is the solid infill's resolved speed).
+void resolve_speeds(FdmOptions& o) {
+  GcodeSettings& g = o.gcode;
+  g.external_perimeter_speed = speed_or_percent("external-perimeter-speed", o.external_perimeter_speed, g.perimeter_speed);
+  g.solid_infill_speed = speed_or_percent("solid-infill-speed", o.solid_infill_speed, g.infill_speed);
+  g.top_solid_infill_speed = speed_or_percent("top-solid-infill-speed", o.top_solid_infill_speed, g.solid_infill_speed);
+  const bool percent = !o.first_layer_speed.empty() && o.first_layer_speed.back() == '%';
+  g.first_layer_speed_fraction = percent ? speed_or_percent("first-layer-speed", o.first_layer_speed, 1.0) : 0.0;
+  g.first_layer_speed = percent ? g.first_layer_speed : speed_or_percent("first-layer-speed", o.first_layer_speed, 1.0);
 }
 
 std::string read_file(const std::string& option, const std::string& path) {
@@ -173,6 +200,7 @@ void finish_fdm_options(FdmOptions& o, double layer_height) {
   require_positive("nozzle-diameter", g.nozzle_diameter);
   require_positive("filament-diameter", g.filament_diameter);
   require_positive("extrusion-multiplier", g.extrusion_multiplier);
+  resolve_speeds(o);
   for (double s : {g.travel_speed, g.perimeter_speed, g.external_perimeter_speed, g.infill_speed, g.solid_infill_speed,
                    g.top_solid_infill_speed, g.first_layer_speed, g.retract_speed})
     if (!(s > 0)) throw InputError("speeds must be positive (mm/s), got " + std::to_string(s));

@@ -16,6 +16,11 @@ struct FdmOptions {
   GcodeSettings gcode;
   double first_layer_height = 0.2;
   std::string fill_density = "20%";
+  // mm/s, or PrusaSlicer's percentage of another speed (finish_fdm_options): external
+  // perimeters of perimeter-speed, solid infill of infill-speed, top solid infill of
+  // solid-infill-speed, the first layer of each role's own speed.
+  std::string external_perimeter_speed = "25", solid_infill_speed = "20", top_solid_infill_speed = "15";
+  std::string first_layer_speed = "30";
   std::string fill_pattern = "rectilinear";
   std::string seam_position = "aligned";
   std::string gcode_flavor = "marlin";

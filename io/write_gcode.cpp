@@ -373,7 +373,10 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
       p.text(";TYPE:" + std::string(to_string(path.role)));
       p.text(";WIDTH:" + num(path.width, 3));
       const double epm = extrusion_per_mm(path.width, l.height, g.filament_diameter, g.extrusion_multiplier);
-      const double speed = k == 0 ? std::min(g.first_layer_speed, role_speed(path.role, g)) : role_speed(path.role, g);
+      const double role = role_speed(path.role, g);
+      const double speed = k != 0                           ? role
+                           : g.first_layer_speed_fraction > 0 ? g.first_layer_speed_fraction * role
+                                                              : std::min(g.first_layer_speed, role);
       p.travel(path.points.front(), path.travel_leaves_part);
       for (std::size_t i = 1; i < path.points.size(); ++i) p.extrude_to(path.points[i], epm, speed);
       if (path.closed) p.extrude_to(path.points.front(), epm, speed);

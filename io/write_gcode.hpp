@@ -35,7 +35,10 @@ struct GcodeSettings {
   double retract_before_travel = 2.0;                  // mm: shorter travels do not retract
   double travel_speed = 130.0, perimeter_speed = 45.0, external_perimeter_speed = 25.0;
   double infill_speed = 80.0, solid_infill_speed = 20.0, top_solid_infill_speed = 15.0;
-  double first_layer_speed = 30.0;  // mm/s, every extrusion of layer 1
+  double first_layer_speed = 30.0;  // mm/s, every extrusion of layer 1 (at most its role's speed)
+  // > 0: layer 1's extrusions run at this fraction of their role's speed instead
+  // (PrusaSlicer's first_layer_speed as a percentage, "it will scale the default speeds").
+  double first_layer_speed_fraction = 0.0;
   double fan_speed = 100.0;         // percent from layer 2 on; 0: no fan commands
   double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
   double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders

@@ -358,10 +358,9 @@ TEST_CASE("a profile's post_process is never run, and a typo gets the nearest ke
   spit(d.file("n.ini"), "first_layer_height = thick\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("n.ini")});
   CHECK(r.err == "error: " + d.file("n.ini") + ":1: first_layer_height = thick: expected a number\n");
-  spit(d.file("s.ini"), "external_perimeter_speed = 50%\n");
+  spit(d.file("s.ini"), "perimeter_speed = 50%\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("s.ini")});
-  CHECK(r.err == "error: " + d.file("s.ini") +
-                     ":1: external_perimeter_speed = 50%: a percentage is not taken here, expected a number\n");
+  CHECK(r.err == "error: " + d.file("s.ini") + ":1: perimeter_speed = 50%: a percentage is not taken here, expected a number\n");
   spit(d.file("m.ini"), "start_gcode = M104 S{if temperature > 200}1\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("m.ini")});
   CHECK(r.err == "error: " + d.file("m.ini") + ": start_gcode, the G-code template: an {if} has no {endif}\n");
@@ -395,4 +394,43 @@ TEST_CASE("a profile's machine values and the same values on the command line gi
   const std::string ga = slurp(d.file("a.gcode")), gb = slurp(d.file("b.gcode"));
   CHECK(ga.find("M104 S230") != std::string::npos);
   CHECK((ga == gb));
+}
+
+TEST_CASE("speeds as PrusaSlicer's percentages: of the perimeters, of the infill, of each feature on the first layer",
+          "[cli][gcode][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  // External perimeters 50 % of 40, solid infill 50 % of 60, top solid infill 50 % of that,
+  // the first layer 50 % of each feature's speed: the same bytes (settings header aside) as
+  // the resolved speeds given in mm/s.
+  spit(d.file("s.ini"),
+       "perimeter_speed = 40\nexternal_perimeter_speed = 50%\ninfill_speed = 60\nsolid_infill_speed = 50%\n"
+       "top_solid_infill_speed = 50%\nfirst_layer_speed = 50%\n");
+  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("p.gcode"), "--load", d.file("s.ini"), "--cooling=0"});
+  REQUIRE(r.status == 0);
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("a.gcode"), "--perimeter-speed", "40",
+                   "--external-perimeter-speed", "20", "--infill-speed", "60", "--solid-infill-speed", "30",
+                   "--top-solid-infill-speed", "15", "--first-layer-speed", "50%", "--cooling=0"});
+  REQUIRE(r.status == 0);
+  auto body = [](const std::string& g) {
+    std::istringstream in(g);
+    std::string out;
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("; ", 0) != 0) out += line + "\n";
+    return out;
+  };
+  const std::string p = slurp(d.file("p.gcode"));
+  CHECK(body(p) == body(slurp(d.file("a.gcode"))));
+  CHECK(p.find("; external-perimeter-speed = 50%\n") != std::string::npos);
+  // The first layer's external perimeter at 50 % of 20 mm/s: F600.
+  const std::size_t first = p.find(";TYPE:External perimeter");
+  REQUIRE(first != std::string::npos);
+  const std::size_t extrude = p.find(" E", p.find("\nG1 ", first));
+  CHECK(p.substr(extrude, p.find('\n', extrude) - extrude).find(" F600") != std::string::npos);
+  // Bad values are one line naming the option.
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("x.gcode"), "--external-perimeter-speed", "0%"});
+  CHECK(r.err == "error: --external-perimeter-speed: '0%', expected a positive speed in mm/s or a percentage\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("x.gcode"), "--solid-infill-speed", "fast"});
+  CHECK(r.err == "error: --solid-infill-speed: expected a number, got 'fast'\n");
+  CHECK_FALSE(std::filesystem::exists(d.file("x.gcode")));
 }
