@@ -75,15 +75,19 @@ void use_profile_templates(FdmOptions& fdm, const LoadedProfile& profile) {
   g.profile_values = profile.values;
   if (fdm.start_gcode_file.empty() && !profile.start_gcode_from.empty()) g.start_gcode = profile.start_gcode;
   if (fdm.end_gcode_file.empty() && !profile.end_gcode_from.empty()) g.end_gcode = profile.end_gcode;
+  g.before_layer_gcode = profile.before_layer_gcode;
+  g.layer_gcode = profile.layer_gcode;
   const auto values = template_values(g, 0, 0.0);  // the print's own values are not known yet
   const std::pair<std::string, std::string> templates[] = {
       {g.start_gcode.empty() ? kDefaultStartGcode : g.start_gcode,
        fdm.start_gcode_file.empty() ? profile.start_gcode_from + ": start_gcode" : fdm.start_gcode_file},
       {g.end_gcode.empty() ? kDefaultEndGcode : g.end_gcode,
-       fdm.end_gcode_file.empty() ? profile.end_gcode_from + ": end_gcode" : fdm.end_gcode_file}};
+       fdm.end_gcode_file.empty() ? profile.end_gcode_from + ": end_gcode" : fdm.end_gcode_file},
+      {g.before_layer_gcode, profile.before_layer_gcode_from + ": before_layer_gcode"},
+      {g.layer_gcode, profile.layer_gcode_from + ": layer_gcode"}};
   for (const auto& [text, source] : templates) {
     try {
-      expand_template(text, values);
+      expand_template(text, layer_template_values(values, 0, 0.0));
     } catch (const std::invalid_argument& e) {
       throw InputError((source.rfind(": ", 0) == 0 ? "the default template" : source) + ", " + e.what());
     }

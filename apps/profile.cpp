@@ -17,7 +17,7 @@ constexpr const char* kPrusaSlicerKeys[] = {
 
 // Keys whose PrusaSlicer value is the G-code text, where the command line's option takes a
 // file: kept as text for the templates.
-constexpr const char* kTextKeys[] = {"start_gcode", "end_gcode"};
+constexpr const char* kTextKeys[] = {"start_gcode", "end_gcode", "before_layer_gcode", "layer_gcode"};
 // PrusaSlicer keys whose percentage mlslice takes as a fraction of the same thing.
 constexpr const char* kFractionKeys[] = {"infill_overlap"};
 // Suggestions no farther than this many edits (a typo, not another word).
@@ -126,9 +126,12 @@ std::vector<std::string> profile_tokens(const std::string& path,
     const bool seen = std::any_of(loaded.values.begin(), loaded.values.end(), [&](const auto& kv) { return kv.first == key; });
     if (!seen) loaded.values.emplace_back(key, unescape(value));
     if (listed(std::begin(kTextKeys), std::end(kTextKeys), key)) {
-      const bool start = key == "start_gcode";
-      std::string& from = start ? loaded.start_gcode_from : loaded.end_gcode_from;
-      if (from.empty()) (start ? loaded.start_gcode : loaded.end_gcode) = unescape(value), from = path;
+      const std::pair<std::string*, std::string*> text =
+          key == "start_gcode"          ? std::pair{&loaded.start_gcode, &loaded.start_gcode_from}
+          : key == "end_gcode"          ? std::pair{&loaded.end_gcode, &loaded.end_gcode_from}
+          : key == "before_layer_gcode" ? std::pair{&loaded.before_layer_gcode, &loaded.before_layer_gcode_from}
+                                        : std::pair{&loaded.layer_gcode, &loaded.layer_gcode_from};
+      if (text.second->empty()) *text.first = unescape(value), *text.second = path;
       continue;
     }
     std::string dashed = key;

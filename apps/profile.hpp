@@ -24,6 +24,10 @@ struct LoadedProfile {
   // PrusaSlicer's start_gcode / end_gcode: the G-code itself (its "\n" escapes undone).
   std::string start_gcode, end_gcode;
   std::string start_gcode_from, end_gcode_from;  // the file each came from ("": none)
+  // PrusaSlicer's per-layer templates: before_layer_gcode before each layer's Z move,
+  // layer_gcode after it.
+  std::string before_layer_gcode, layer_gcode;
+  std::string before_layer_gcode_from, layer_gcode_from;
 };
 
 // The profile as command-line tokens for `options`; the rest goes into `loaded` (a key

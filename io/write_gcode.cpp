@@ -346,7 +346,8 @@ void template_lines(Planner& p, const std::string& text) {
 
 // The layers' paths as program lines; returns where each layer starts (and, last, where
 // the lines after the layers start).
-std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& layers, const GcodeSettings& g) {
+std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& layers, const GcodeSettings& g,
+                                     const std::vector<std::pair<std::string, std::string>>& values) {
   std::vector<std::size_t> bounds;
   const bool labels = g.label_objects && !g.object_names.empty();
   for (std::size_t k = 0; k < layers.size(); ++k) {
@@ -357,7 +358,10 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
     p.text(";HEIGHT:" + num(l.height, 3));
     if (g.flavor == GcodeFlavor::Klipper) p.text("SET_PRINT_STATS_INFO CURRENT_LAYER=" + std::to_string(k + 1));
     p.progress();
+    if (!g.before_layer_gcode.empty())
+      template_lines(p, expand_template(g.before_layer_gcode, layer_template_values(values, k, l.z)));
     p.layer_z(l.z);
+    if (!g.layer_gcode.empty()) template_lines(p, expand_template(g.layer_gcode, layer_template_values(values, k, l.z)));
     if (k == 1 && g.fan_speed > 0) p.text("M106 S" + num(std::min(100.0, g.fan_speed) * 2.55, 0) + " ; fan on");
     int object = -1;
     for (const ExtrusionPath& path : l.paths) {
@@ -455,6 +459,13 @@ std::vector<std::pair<std::string, std::string>> template_values(const GcodeSett
   return values;
 }
 
+std::vector<std::pair<std::string, std::string>> layer_template_values(
+    const std::vector<std::pair<std::string, std::string>>& values, std::size_t layer, double z) {
+  std::vector<std::pair<std::string, std::string>> v = {{"layer_num", std::to_string(layer)}, {"layer_z", num(z, 3)}};
+  v.insert(v.end(), values.begin(), values.end());
+  return v;
+}
+
 GcodeSummary write_gcode(std::ostream& out, const std::vector<PrintLayer>& layers, const GcodeSettings& g) {
   const auto values = template_values(g, layers.size(), layers.empty() ? 0.0 : layers.back().z);
   const std::string start = expand_template(g.start_gcode.empty() ? kDefaultStartGcode : g.start_gcode, values);
@@ -467,7 +478,7 @@ GcodeSummary write_gcode(std::ostream& out, const std::vector<PrintLayer>& layer
   p.text("G92 E0");
   const Eigen::Vector2d nozzle(100.0, 3.0);  // where the default start template leaves the nozzle
   p.set_position(nozzle);
-  const std::vector<std::size_t> bounds = plan_layers(p, layers, g);
+  const std::vector<std::size_t> bounds = plan_layers(p, layers, g, values);
   p.progress();
   template_lines(p, end);
   GcodeSummary sum;

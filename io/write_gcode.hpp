@@ -43,6 +43,9 @@ struct GcodeSettings {
   double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
   double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders
   std::string start_gcode, end_gcode;   // templates; empty: the defaults below
+  // PrusaSlicer's per-layer templates (empty: none): before each layer's Z move and after
+  // it, with layer_num (0-based) and layer_z (mm) beside the other values.
+  std::string before_layer_gcode, layer_gcode;
   // A loaded profile's keys (PrusaSlicer's names), for its templates' placeholders after
   // mlslice's own values.
   std::vector<std::pair<std::string, std::string>> profile_values;
@@ -79,6 +82,11 @@ std::string expand_template(const std::string& text, const std::vector<std::pair
 // has_wipe_tower 0) and PrusaSlicer's defaults of z_offset (0) and max_print_height (200).
 std::vector<std::pair<std::string, std::string>> template_values(const GcodeSettings& g, std::size_t layer_count,
                                                                  double max_layer_z);
+
+// The values a per-layer template sees: `values` with PrusaSlicer's layer_num (0-based)
+// and layer_z (mm) first.
+std::vector<std::pair<std::string, std::string>> layer_template_values(
+    const std::vector<std::pair<std::string, std::string>>& values, std::size_t layer, double z);
 
 // E per mm of path: the rounded-rectangle bead of PrusaSlicer, A = h (w − h (1 − π/4)),
 // times the multiplier over the filament's cross-section.

@@ -43,7 +43,7 @@ double number_after(const std::string& text, const std::string& key) {
 
 }  // namespace
 
-TEST_CASE("--cut auto slices a torus with no bottom as the closed torus above the cut", "[cli][cut]") {
+TEST_CASE("cut auto slices a torus with no bottom as the closed torus above the cut", "[cli][cut]") {
   // The flat torus (R 10, r 4, z from -4 to 4) without its samples below z = -3.5, or below
   // a plane through z = -3.5 tilted 0.05 (2.9°) along y: its open rim lies in the lower half,
   // and the cut 5 h (2.7 mm) above the rim's top.
@@ -81,7 +81,7 @@ TEST_CASE("--cut auto slices a torus with no bottom as the closed torus above th
   CHECK(worst < 0.05);
 }
 
-TEST_CASE("--cut Z cuts a closed part Z mm above its lowest point", "[cli][cut]") {
+TEST_CASE("cut at a height Z cuts a closed part Z mm above its lowest point", "[cli][cut]") {
   test::TempDir d;
   const std::string f =
       d.write("torus.xyz", open_scan(ShapeKind::TorusFlat, 20000, [](const Eigen::Vector3d&) { return false; }));
@@ -100,7 +100,7 @@ TEST_CASE("--cut Z cuts a closed part Z mm above its lowest point", "[cli][cut]"
   CHECK(a.err == f + ": --cut auto: the scan is closed, nothing cut\n");
 }
 
-TEST_CASE("--cut: bad values, a hole no cut mends and a cut above the part are one-line errors", "[cli][cut][bad]") {
+TEST_CASE("cut: bad values, a hole no cut mends and a cut above the part are one-line errors", "[cli][cut][bad]") {
   test::TempDir d;
   const std::string f =
       d.write("torus.xyz", open_scan(ShapeKind::TorusFlat, 8000, [](const Eigen::Vector3d&) { return false; }));

@@ -434,3 +434,36 @@ TEST_CASE("speeds as PrusaSlicer's percentages: of the perimeters, of the infill
   CHECK(r.err == "error: --solid-infill-speed: expected a number, got 'fast'\n");
   CHECK_FALSE(std::filesystem::exists(d.file("x.gcode")));
 }
+
+TEST_CASE("a profile's before_layer_gcode and layer_gcode run at every layer change with layer_num and layer_z",
+          "[cli][gcode][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  // PrusaSlicer's MK3S templates, and a Klipper-style layer counter.
+  spit(d.file("l.ini"),
+       "before_layer_gcode = ;BEFORE_LAYER_CHANGE\\nG92 E0.0\\n;[layer_z]\\n\\n\n"
+       "layer_gcode = ;AFTER_LAYER_CHANGE\\n;{layer_num + 1} of [total_layer_count]\\n\n");
+  const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", d.file("l.ini"),
+                              "--layer-height", "0.2"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("before_layer_gcode") == std::string::npos);  // used, not listed as ignored
+  const std::string g = slurp(d.file("b.gcode"));
+  // Layer 2 (z 0.4 with a 0.2 mm first layer): before its Z move, then after it.
+  const std::size_t before = g.find(";BEFORE_LAYER_CHANGE\nG92 E0.0\n;0.4\n");
+  REQUIRE(before != std::string::npos);
+  const std::size_t move = g.find("G1 Z0.4", before);
+  REQUIRE(move != std::string::npos);
+  const std::size_t after = g.find(";AFTER_LAYER_CHANGE\n;2 of 60\n", move);
+  CHECK(after != std::string::npos);
+  CHECK(after < g.find(";LAYER_CHANGE", move));
+  std::size_t count = 0;
+  for (std::size_t at = 0; (at = g.find(";AFTER_LAYER_CHANGE\n", at)) != std::string::npos; ++at) ++count;
+  CHECK(count == 60);
+  // A fault in them is an error naming the profile and the key, nothing written.
+  spit(d.file("bad.ini"), "layer_gcode = ;{layer_numb}\n");
+  const auto e = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("bad.ini")});
+  CHECK(e.status == 1);
+  CHECK(e.err.rfind("error: " + d.file("bad.ini") + ": layer_gcode, ", 0) == 0);
+  CHECK_FALSE(std::filesystem::exists(d.file("c.gcode")));
+}

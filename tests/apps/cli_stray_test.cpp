@@ -77,7 +77,7 @@ TEST_CASE("outliers and a small cluster are dropped with a warning, and the part
   CHECK(i.err.find(": 7 outlier sample(s) dropped") != std::string::npos);
 }
 
-TEST_CASE("--keep-small-parts keeps a small cluster as a part", "[cli][stray]") {
+TEST_CASE("keep-small-parts keeps a small cluster as a part", "[cli][stray]") {
   test::TempDir d;
   const std::string f = d.write("scan.xyz", scan_with_strays());
   const auto r = run_mlslice({"info", f, "--keep-small-parts", "--json"});
