@@ -317,7 +317,7 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
-  const std::string head = "warning: 165 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+  const std::string head = "warning: 163 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
                            "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
   const std::string g = slurp(d.file("b.gcode"));
