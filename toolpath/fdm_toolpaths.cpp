@@ -81,9 +81,9 @@ std::vector<ExtrusionPath> island_paths(const ExPolygon& island, const SolidMask
     const ExPolygons solid = difference(intersection(centre, mask.solid), top);
     const ExPolygons sparse = difference(difference(centre, top), solid);
     std::vector<ExtrusionPath> fill;
-    const InfillParams sparse_params{s.fill_pattern, s.fill_density, s.fill_angle, sp, layer, true};
+    const InfillParams sparse_params{s.fill_pattern, s.fill_density, s.fill_angle, sp, layer, out.z, true};
     add_fill(fill, sparse, PathRole::InternalInfill, sparse_params, w);
-    const InfillParams solid_params{FillPattern::Rectilinear, 1.0, s.fill_angle, sp, layer, true};
+    const InfillParams solid_params{FillPattern::Rectilinear, 1.0, s.fill_angle, sp, layer, out.z, true};
     add_fill(fill, solid, PathRole::SolidInfill, solid_params, w);
     add_fill(fill, top, PathRole::TopSolidInfill, solid_params, w);
     // Sparse first, then solid, then the top surface last (its look matters most).

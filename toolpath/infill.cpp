@@ -28,7 +28,7 @@ const char* to_string(FillPattern p) {
   return "?";
 }
 
-std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, double angle_deg) {
+std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, double angle_deg, double offset) {
   if (area.empty() || !(spacing > 0)) return {};
   const double a = angle_deg * 3.14159265358979323846 / 180.0;
   const Eigen::Vector2d dir(std::cos(a), std::sin(a)), nrm(-std::sin(a), std::cos(a));
@@ -40,10 +40,12 @@ std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, dou
       alo = std::min(alo, p.dot(dir));
       ahi = std::max(ahi, p.dot(dir));
     }
+  // The index of the line at distance s along the normal: s = (k + 1/2) spacing + offset.
+  auto line_index = [&](double s) { return static_cast<long>(std::floor((s - offset) / spacing)); };
   std::vector<Polyline> lines;
-  // Lines at s = (k + 1/2) spacing across the bed, so that layers line up.
-  for (long k = static_cast<long>(std::floor(lo / spacing - 0.5)); (k + 0.5) * spacing <= hi; ++k) {
-    const double s = (static_cast<double>(k) + 0.5) * spacing;
+  // Lines on a grid fixed to the bed, so that layers line up.
+  for (long k = line_index(lo) - 1; (static_cast<double>(k) + 0.5) * spacing + offset <= hi; ++k) {
+    const double s = (static_cast<double>(k) + 0.5) * spacing + offset;
     if (s < lo) continue;
     const Eigen::Vector2d p0 = s * nrm + (alo - 1.0) * dir, p1 = s * nrm + (ahi + 1.0) * dir;
     lines.push_back({(k % 2 == 0) ? p0 : p1, (k % 2 == 0) ? p1 : p0});
@@ -51,8 +53,8 @@ std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, dou
   std::vector<Polyline> clipped = clip_polylines(lines, area);
   // Clipper returns pieces in no particular order: sort by line, then along it.
   std::sort(clipped.begin(), clipped.end(), [&](const Polyline& u, const Polyline& v) {
-    const double su = std::round(u.front().dot(nrm) / spacing), sv = std::round(v.front().dot(nrm) / spacing);
-    if (su != sv) return su < sv;
+    const long ku = line_index(u.front().dot(nrm)), kv = line_index(v.front().dot(nrm));
+    if (ku != kv) return ku < kv;
     return std::min(u.front().dot(dir), u.back().dot(dir)) < std::min(v.front().dot(dir), v.back().dot(dir));
   });
   return clipped;
@@ -128,43 +130,58 @@ std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygon
   return out;
 }
 
+namespace {
+
+// Lines one direction per layer, turning 90° every layer.
+std::vector<Polyline> rectilinear_fill(const ExPolygons& area, const InfillParams& p, double density) {
+  const double spacing = p.spacing / density;
+  const double angle = p.angle_deg + (p.layer % 2 ? 90.0 : 0.0);
+  auto lines = parallel_lines(area, spacing, angle);
+  return p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
+}
+
+// Both directions on every layer at twice the spacing: the same material per area.
+std::vector<Polyline> grid_fill(const ExPolygons& area, const InfillParams& p, double density) {
+  const double spacing = 2.0 * p.spacing / density;
+  std::vector<Polyline> out;
+  for (double angle : {p.angle_deg, p.angle_deg + 90.0}) {
+    auto lines = parallel_lines(area, spacing, angle);
+    auto joined = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
+    out.insert(out.end(), joined.begin(), joined.end());
+  }
+  return out;
+}
+
+// Closed loops inward from the boundary, `spacing / density` apart.
+std::vector<Polyline> concentric_fill(const ExPolygons& area, const InfillParams& p, double density) {
+  const double spacing = p.spacing / density;
+  std::vector<Polyline> out;
+  ExPolygons ring = offset(area, 0.0);
+  for (int guard = 0; !ring.empty() && guard < 100000; ++guard) {
+    for (const Polygon& b : boundaries(ring)) {
+      Polyline loop = b;
+      loop.push_back(b.front());
+      out.push_back(std::move(loop));
+    }
+    ring = offset(ring, -spacing, JoinType::Miter);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& p) {
   if (area.empty() || !(p.density > 0)) return {};
   const double density = std::min(p.density, 1.0);
-  std::vector<Polyline> out;
   switch (p.pattern) {
-    case FillPattern::Rectilinear: {
-      const double spacing = p.spacing / density;
-      const double angle = p.angle_deg + (p.layer % 2 ? 90.0 : 0.0);
-      auto lines = parallel_lines(area, spacing, angle);
-      out = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
-      break;
-    }
-    case FillPattern::Grid: {
-      // Both directions on every layer at twice the spacing: the same material per area.
-      const double spacing = 2.0 * p.spacing / density;
-      for (double angle : {p.angle_deg, p.angle_deg + 90.0}) {
-        auto lines = parallel_lines(area, spacing, angle);
-        auto joined = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
-        out.insert(out.end(), joined.begin(), joined.end());
-      }
-      break;
-    }
-    case FillPattern::Concentric: {
-      const double spacing = p.spacing / density;
-      ExPolygons ring = offset(area, 0.0);
-      for (int guard = 0; !ring.empty() && guard < 100000; ++guard) {
-        for (const Polygon& b : boundaries(ring)) {
-          Polyline loop = b;
-          loop.push_back(b.front());
-          out.push_back(std::move(loop));
-        }
-        ring = offset(ring, -spacing, JoinType::Miter);
-      }
-      break;
-    }
+    case FillPattern::Rectilinear:
+      return rectilinear_fill(area, p, density);
+    case FillPattern::Grid:
+      return grid_fill(area, p, density);
+    case FillPattern::Concentric:
+      return concentric_fill(area, p, density);
   }
-  return out;
+  return {};
 }
 
 }  // namespace mlslice

@@ -1,6 +1,7 @@
 #pragma once
 // Infill of a region: rectilinear (one direction, alternating per layer), grid (both
-// directions every layer) and concentric (inward offsets), at a density in (0, 1].
+// directions every layer) and concentric (inward offsets), at a density in (0, 1]. Lengths
+// in mm, angles in degrees.
 #include <string>
 
 #include "toolpath/polygon_set.hpp"
@@ -16,7 +17,8 @@ struct InfillParams {
   double density = 0.2;     // 1 = solid: lines `spacing` apart
   double angle_deg = 45.0;  // of layer 0; rectilinear turns 90° every layer
   double spacing = 0.45;    // centre-line spacing of solid fill (the bead spacing)
-  int layer = 0;
+  int layer = 0;            // rectilinear alternates with it
+  double z = 0.0;           // mm, the layer's top on the bed
   bool connect = true;  // join neighbouring lines with a connector that stays inside
 };
 
@@ -24,9 +26,10 @@ struct InfillParams {
 // layer), clipped to `area`; closed loops (concentric) repeat their first point.
 std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& params);
 
-// Parallel lines at `spacing`, angle `angle_deg`, through the grid point origin + k·spacing,
-// clipped to `area`.
-std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, double angle_deg);
+// Parallel lines at `spacing`, angle `angle_deg`, at the distances (k + 1/2) spacing + offset
+// from the bed's origin along their normal (-sin a, cos a), clipped to `area`; sorted by line,
+// then along it.
+std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, double angle_deg, double offset = 0.0);
 
 // Joins lines end to start where the connector is shorter than `max_gap` and stays inside
 // `area`, reversing lines as needed (a zig-zag); returns the joined polylines.

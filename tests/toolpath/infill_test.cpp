@@ -43,6 +43,21 @@ TEST_CASE("rectilinear lines lie inside the region at the set spacing", "[toolpa
   for (std::size_t i = 1; i < s.size(); ++i) CHECK(s[i] - s[i - 1] == Approx(spacing).margin(1e-5));
 }
 
+TEST_CASE("parallel lines move along their normal by the offset, sorted by line", "[toolpath][infill]") {
+  const ExPolygons sq{{square(0, 0, 10), {}}};
+  const double spacing = 1.5, offset = GENERATE(0.0, 0.4, -2.2, 7.0);
+  const Eigen::Vector2d nrm(-std::sin(0.5), std::cos(0.5));  // lines at 0.5 rad
+  const auto lines = parallel_lines(sq, spacing, 0.5 * 180.0 / 3.14159265358979323846, offset);
+  REQUIRE(lines.size() > 5);
+  double last = -INFINITY;
+  for (const auto& l : lines) {
+    const double s = l.front().dot(nrm), phase = (s - offset) / spacing - 0.5;
+    CHECK(std::abs(phase - std::round(phase)) < 1e-6);  // at (k + 1/2) spacing + offset
+    CHECK(s > last);                                    // one piece per line here, in order
+    last = s;
+  }
+}
+
 TEST_CASE("rectilinear infill turns 90 degrees every layer", "[toolpath][infill]") {
   const ExPolygons sq{{square(0, 0, 10), {}}};
   InfillParams p;
