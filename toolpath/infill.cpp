@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "toolpath/infill_gyroid.hpp"
 #include "toolpath/polygon_ops.hpp"
 
 namespace mlslice {
@@ -13,7 +14,8 @@ FillPattern parse_fill_pattern(const std::string& name) {
   if (name == "rectilinear") return FillPattern::Rectilinear;
   if (name == "grid") return FillPattern::Grid;
   if (name == "concentric") return FillPattern::Concentric;
-  throw std::invalid_argument("unknown fill pattern '" + name + "', expected rectilinear, grid or concentric");
+  if (name == "gyroid") return FillPattern::Gyroid;
+  throw std::invalid_argument("unknown fill pattern '" + name + "', expected rectilinear, grid, concentric or gyroid");
 }
 
 const char* to_string(FillPattern p) {
@@ -24,6 +26,8 @@ const char* to_string(FillPattern p) {
       return "grid";
     case FillPattern::Concentric:
       return "concentric";
+    case FillPattern::Gyroid:
+      return "gyroid";
   }
   return "?";
 }
@@ -180,6 +184,8 @@ std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& p)
       return grid_fill(area, p, density);
     case FillPattern::Concentric:
       return concentric_fill(area, p, density);
+    case FillPattern::Gyroid:
+      return gyroid_fill(area, p);
   }
   return {};
 }

@@ -121,9 +121,9 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
   const std::vector<Case> cases = {
       {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty' (did you mean 'fill_density'?)\n"},
       {{"--fill-density", "120%"}, "error: --fill-density: expected 0-100% or 0-1, got '120%'\n"},
-      {{"--fill-pattern", "gyroid"},
-       "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric (an option on the command "
-       "line overrides a profile's)\n"},
+      {{"--fill-pattern", "honeycomb"},
+       "error: unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric or gyroid (an option on the "
+       "command line overrides a profile's)\n"},
       {{"--gcode-flavor", "sailfish"},
        "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper (an option on the command line "
        "overrides a profile's)\n"},
@@ -307,12 +307,12 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box-hole", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
   const std::string mk3s = MLSLICE_TESTS_DIR "/data/prusaslicer/mk3s-quality-pla.ini";
-  // Its gyroid infill is the one thing mlslice cannot print: an error, and nothing written.
+  // As it is, with its gyroid infill ...
   auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", mk3s});
-  CHECK(r.status == 1);
-  CHECK(r.err == "error: unknown fill pattern 'gyroid', expected rectilinear, grid or concentric (an option on the "
-                 "command line overrides a profile's)\n");
-  CHECK(slurp(d.file("b.gcode")).empty());
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(slurp(d.file("b.gcode")).find("; fill-pattern = gyroid\n") != std::string::npos);
+  // ... and with the command line's pattern over the profile's.
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", mk3s, "--fill-pattern", "rectilinear"});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
@@ -336,6 +336,7 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   CHECK(g.find("; bed-shape = 0x0,250x0,250x210,0x210\n") != std::string::npos);
   CHECK(g.find("avoid_crossing_perimeters") == std::string::npos);
   CHECK(g.find("; slowdown-below-layer-time = 15\n") != std::string::npos);
+  CHECK(g.find("; fill-pattern = rectilinear\n") != std::string::npos);
 }
 
 TEST_CASE("a profile's post_process is never run, and a typo gets the nearest key", "[cli][gcode][profile][bad]") {
