@@ -58,6 +58,7 @@ catch_discover_tests(mlslice_io_tests TEST_PREFIX "io: " EXTRA_ARGS ${catch_warn
 add_executable(mlslice_toolpath_tests
   toolpath/fdm_toolpaths_test.cpp
   toolpath/hatching_test.cpp
+  toolpath/infill_cubic_test.cpp
   toolpath/infill_gyroid_test.cpp
   toolpath/infill_test.cpp
   toolpath/perimeters_test.cpp

@@ -7,6 +7,7 @@ add_library(mlslice_toolpath
   fdm_toolpaths.cpp
   hatching.cpp
   infill.cpp
+  infill_cubic.cpp
   infill_gyroid.cpp
   layer_regions.cpp
   path_order.cpp

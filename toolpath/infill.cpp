@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "toolpath/infill_cubic.hpp"
 #include "toolpath/infill_gyroid.hpp"
 #include "toolpath/polygon_ops.hpp"
 
@@ -15,7 +16,9 @@ FillPattern parse_fill_pattern(const std::string& name) {
   if (name == "grid") return FillPattern::Grid;
   if (name == "concentric") return FillPattern::Concentric;
   if (name == "gyroid") return FillPattern::Gyroid;
-  throw std::invalid_argument("unknown fill pattern '" + name + "', expected rectilinear, grid, concentric or gyroid");
+  if (name == "cubic") return FillPattern::Cubic;
+  throw std::invalid_argument("unknown fill pattern '" + name +
+                              "', expected rectilinear, grid, concentric, gyroid or cubic");
 }
 
 const char* to_string(FillPattern p) {
@@ -28,6 +31,8 @@ const char* to_string(FillPattern p) {
       return "concentric";
     case FillPattern::Gyroid:
       return "gyroid";
+    case FillPattern::Cubic:
+      return "cubic";
   }
   return "?";
 }
@@ -186,6 +191,8 @@ std::vector<Polyline> fill_region(const ExPolygons& area, const InfillParams& p)
       return concentric_fill(area, p, density);
     case FillPattern::Gyroid:
       return gyroid_fill(area, p);
+    case FillPattern::Cubic:
+      return cubic_fill(area, p);
   }
   return {};
 }

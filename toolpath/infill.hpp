@@ -1,14 +1,14 @@
 #pragma once
 // Infill of a region: rectilinear (one direction, alternating per layer), grid (both
-// directions every layer), concentric (inward offsets) and gyroid (infill_gyroid.hpp), at a
-// density in (0, 1]. Lengths in mm, angles in degrees.
+// directions every layer), concentric (inward offsets), gyroid (infill_gyroid.hpp) and
+// cubic (infill_cubic.hpp), at a density in (0, 1]. Lengths in mm, angles in degrees.
 #include <string>
 
 #include "toolpath/polygon_set.hpp"
 
 namespace mlslice {
 
-enum class FillPattern { Rectilinear, Grid, Concentric, Gyroid };
+enum class FillPattern { Rectilinear, Grid, Concentric, Gyroid, Cubic };
 FillPattern parse_fill_pattern(const std::string& name);  // throws std::invalid_argument
 const char* to_string(FillPattern p);
 
@@ -18,7 +18,7 @@ struct InfillParams {
   double angle_deg = 45.0;  // of layer 0; rectilinear turns 90° every layer
   double spacing = 0.45;    // centre-line spacing of solid fill (the bead spacing)
   int layer = 0;            // rectilinear alternates with it
-  double z = 0.0;           // mm, the layer's top on the bed: gyroid follows it
+  double z = 0.0;           // mm, the layer's top on the bed: gyroid and cubic follow it
   bool connect = true;  // join neighbouring lines with a connector that stays inside
 };
 

@@ -122,8 +122,8 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
       {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty' (did you mean 'fill_density'?)\n"},
       {{"--fill-density", "120%"}, "error: --fill-density: expected 0-100% or 0-1, got '120%'\n"},
       {{"--fill-pattern", "honeycomb"},
-       "error: unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric or gyroid (an option on the "
-       "command line overrides a profile's)\n"},
+       "error: unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric, gyroid or cubic (an option "
+       "on the command line overrides a profile's)\n"},
       {{"--gcode-flavor", "sailfish"},
        "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper (an option on the command line "
        "overrides a profile's)\n"},

@@ -108,7 +108,8 @@ TEST_CASE("grid and concentric infill stay inside and fill at the density", "[to
   }
   CHECK(parse_fill_pattern("grid") == FillPattern::Grid);
   CHECK_THROWS_WITH(parse_fill_pattern("honeycomb"),
-                    "unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric or gyroid");
-  for (FillPattern f : {FillPattern::Rectilinear, FillPattern::Grid, FillPattern::Concentric, FillPattern::Gyroid})
+                    "unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric, gyroid or cubic");
+  for (FillPattern f : {FillPattern::Rectilinear, FillPattern::Grid, FillPattern::Concentric, FillPattern::Gyroid,
+                        FillPattern::Cubic})
     CHECK(parse_fill_pattern(to_string(f)) == f);
 }
