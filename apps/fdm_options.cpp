@@ -35,8 +35,10 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "filament-diameter", po::value(&g.filament_diameter)->default_value(1.75), "mm")(
       "extrusion-multiplier", po::value(&g.extrusion_multiplier)->default_value(1.0), "flow factor")(
       "fill-density", po::value(&o.fill_density)->default_value("20%"), "sparse infill: 20% or 0.2")(
-      "fill-pattern", po::value(&o.fill_pattern)->default_value("rectilinear"), "rectilinear, grid or concentric")(
-      "fill-angle", po::value(&t.fill_angle)->default_value(45.0), "degrees (rectilinear turns 90° each layer)")(
+      "fill-pattern", po::value(&o.fill_pattern)->default_value("rectilinear"),
+      "rectilinear, grid, concentric, gyroid or cubic")(
+      "fill-angle", po::value(&t.fill_angle)->default_value(45.0),
+      "degrees (rectilinear turns 90° each layer; gyroid turns by this - 45°)")(
       "top-solid-layers", po::value(&t.top_solid_layers)->default_value(3), "solid layers under a top surface")(
       "bottom-solid-layers", po::value(&t.bottom_solid_layers)->default_value(3), "solid layers over a bottom")(
       "external-perimeters-first", po::bool_switch(&t.external_perimeters_first), "print the outer loop first")(

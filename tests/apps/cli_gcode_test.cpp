@@ -1,8 +1,10 @@
 // mlslice slice ... -o part.gcode, run as a user runs it, and read back by an independent
 // G-code parser (printrun's gcoder, tests/apps/check_gcode.py).
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "support/report_lines.hpp"
@@ -16,6 +18,28 @@ namespace {
 void spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 std::vector<std::string> field(const std::string& report, const std::string& key) { return report_field(report, key); }
+
+// The XY length (mm) of the extruding moves in the G-code's `;TYPE:Internal infill` blocks.
+double internal_infill_length(const std::string& gcode) {
+  std::istringstream in(gcode);
+  double x = 0, y = 0, total = 0;
+  bool infill = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(";TYPE:", 0) == 0) infill = line == ";TYPE:Internal infill";
+    if (line.rfind("G1 ", 0) != 0 && line.rfind("G0 ", 0) != 0) continue;
+    double nx = x, ny = y;
+    bool extrudes = false;
+    std::istringstream words(line.substr(3));
+    for (std::string w; words >> w && w[0] != ';';) {
+      if (w[0] == 'X') nx = std::stod(w.substr(1));
+      if (w[0] == 'Y') ny = std::stod(w.substr(1));
+      if (w[0] == 'E') extrudes = true;
+    }
+    if (infill && extrudes) total += std::hypot(nx - x, ny - y);
+    x = nx, y = ny;
+  }
+  return total;
+}
 
 }  // namespace
 
@@ -52,6 +76,27 @@ TEST_CASE("G-code of a sampled box with a hole, checked by gcoder", "[cli][gcode
   CHECK(std::stod(y.at(0)) >= 0.0);
   CHECK(std::stod(y.at(1)) <= 200.0);
   CHECK(std::stod(field(g.out, "z").at(1)) == Approx(11.95).margin(1e-3));
+}
+
+TEST_CASE("gyroid and cubic infill slice to G-code with about rectilinear's material", "[cli][gcode]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "8000", "-o", d.file("b.ply")}).status == 0);
+  std::map<std::string, double> infill;
+  for (const std::string pattern : {"rectilinear", "gyroid", "cubic"}) {
+    const std::string out = d.file(pattern + ".gcode");
+    const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", out, "--fill-pattern", pattern});
+    CAPTURE(pattern, r.err);
+    REQUIRE(r.status == 0);
+    const std::string g = slurp(out);
+    CHECK(g.find("; fill-pattern = " + pattern + "\n") != std::string::npos);
+    infill[pattern] = internal_infill_length(g);
+  }
+  CAPTURE(infill["rectilinear"], infill["gyroid"], infill["cubic"]);
+  REQUIRE(infill["rectilinear"] > 0);
+  // The same density, the same material per area: gyroid's length per area varies with z
+  // (0.90-1.13 of rectilinear's, 0.955 on average), and each pattern's connectors add their own.
+  CHECK(infill["gyroid"] / infill["rectilinear"] == Approx(1.0).margin(0.2));
+  CHECK(infill["cubic"] / infill["rectilinear"] == Approx(1.0).margin(0.2));
 }
 
 TEST_CASE("the toolpath preview SVG shows the layers asked for", "[cli][gcode]") {
