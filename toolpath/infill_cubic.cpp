@@ -31,14 +31,15 @@ std::array<CubicLineSet, 3> cubic_line_sets(const InfillParams& p) {
 
 std::vector<Polyline> cubic_fill(const ExPolygons& area, const InfillParams& p) {
   if (area.empty() || !(p.density > 0) || !(p.spacing > 0)) return {};
-  std::vector<Polyline> out;
+  std::vector<Polyline> lines;
   for (const CubicLineSet& set : cubic_line_sets(p)) {
-    auto lines = parallel_lines(area, set.spacing, set.angle_deg, set.offset);
-    // Joined as rectilinear joins its lines: connectors up to two spacings long.
-    auto joined = p.connect ? connect_lines(std::move(lines), area, 2.0 * set.spacing) : lines;
-    out.insert(out.end(), joined.begin(), joined.end());
+    auto set_lines = parallel_lines(area, set.spacing, set.angle_deg, set.offset);
+    lines.insert(lines.end(), set_lines.begin(), set_lines.end());
   }
-  return out;
+  // All three sets joined together, as PrusaSlicer joins them: the line ends of the three
+  // sets alternate along the boundary, so a connector goes to the nearest end of any set, up
+  // to two of rectilinear's spacings (spacing / density) long.
+  return p.connect ? connect_lines(std::move(lines), area, 2.0 * p.spacing / std::min(p.density, 1.0)) : lines;
 }
 
 }  // namespace mlslice

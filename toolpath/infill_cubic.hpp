@@ -20,8 +20,9 @@ struct CubicLineSet {
 // The three sets of layer `params.z` (PrusaSlicer's FillCubic: spacing and shift).
 std::array<CubicLineSet, 3> cubic_line_sets(const InfillParams& params);
 
-// The three sets clipped to `area`, each set's lines joined where the connector is short and
-// stays inside when `params.connect`. `params.pattern` and `params.layer` are not used.
+// The three sets clipped to `area`; when `params.connect`, neighbouring line ends of any set
+// joined where the connector is at most two of rectilinear's spacings (spacing / density)
+// long and stays inside. `params.pattern` and `params.layer` are not used.
 std::vector<Polyline> cubic_fill(const ExPolygons& area, const InfillParams& params);
 
 }  // namespace mlslice
