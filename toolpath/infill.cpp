@@ -109,7 +109,9 @@ bool segment_inside(const ExPolygons& area, const Eigen::Vector2d& a, const Eige
   return true;
 }
 
-std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap) {
+std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap,
+                                    double slack) {
+  const ExPolygons reach = slack > 0 ? offset(area, slack) : area;
   std::vector<Polyline> out;
   std::vector<bool> used(lines.size(), false);
   for (std::size_t start = 0; start < lines.size(); ++start) {
@@ -130,7 +132,7 @@ std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygon
       if (best == lines.size()) break;
       Polyline next = lines[best];
       if (reverse) std::reverse(next.begin(), next.end());
-      if (!segment_inside(area, chain.back(), next.front())) break;
+      if (!segment_inside(reach, chain.back(), next.front())) break;
       used[best] = true;
       chain.insert(chain.end(), next.begin(), next.end());
     }
@@ -146,7 +148,7 @@ std::vector<Polyline> rectilinear_fill(const ExPolygons& area, const InfillParam
   const double spacing = p.spacing / density;
   const double angle = p.angle_deg + (p.layer % 2 ? 90.0 : 0.0);
   auto lines = parallel_lines(area, spacing, angle);
-  return p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
+  return p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing, kConnectorSlack * p.spacing) : lines;
 }
 
 // Both directions on every layer at twice the spacing: the same material per area.
@@ -155,7 +157,7 @@ std::vector<Polyline> grid_fill(const ExPolygons& area, const InfillParams& p, d
   std::vector<Polyline> out;
   for (double angle : {p.angle_deg, p.angle_deg + 90.0}) {
     auto lines = parallel_lines(area, spacing, angle);
-    auto joined = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing) : lines;
+    auto joined = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing, kConnectorSlack * p.spacing) : lines;
     out.insert(out.end(), joined.begin(), joined.end());
   }
   return out;

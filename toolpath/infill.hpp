@@ -33,7 +33,16 @@ std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, dou
 
 // Joins lines end to start where the connector is shorter than `max_gap` and stays inside
 // `area`, reversing lines as needed (a zig-zag); returns the joined polylines.
-std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap);
+// The connector may run up to `slack` (mm) outside `area`: the area of a sampled part's
+// layer has edges that wobble by up to the marching's chord tolerance, which a straight
+// connector along the edge crosses again and again (measured: on a rectangle whose edges
+// zig-zag by 0.5 µm, rectilinear fill came out in 10 paths instead of 1). Infill callers
+// pass kConnectorSlack x the bead spacing: the infill area already reaches into the
+// perimeters by the infill overlap (a quarter width by default), so the connector stays
+// on perimeter material.
+constexpr double kConnectorSlack = 0.1;
+std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap,
+                                    double slack = 0.0);
 
 // Whether the segment a-b stays inside the region (crosses no boundary, midpoint inside).
 bool segment_inside(const ExPolygons& area, const Eigen::Vector2d& a, const Eigen::Vector2d& b);

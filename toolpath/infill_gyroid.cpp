@@ -195,7 +195,7 @@ std::vector<Polyline> gyroid_fill(const ExPolygons& area, const InfillParams& p)
   }
   // 4. Neighbouring pieces joined: up to two of the curves' mean distances (π scale) apart,
   // as rectilinear joins lines up to two spacings apart.
-  return p.connect ? connect_lines(std::move(pieces), area, 2.0 * kPi * scale) : pieces;
+  return p.connect ? connect_lines(std::move(pieces), area, 2.0 * kPi * scale, kConnectorSlack * p.spacing) : pieces;
 }
 
 }  // namespace mlslice

@@ -93,10 +93,11 @@ TEST_CASE("gyroid curves lie inside the area and on the gyroid surface", "[toolp
   // Points by the chord tolerance, not by count: at 20 % the curves bend over about a mm,
   // and the segments average more than 0.1 mm.
   if (!p.connect) CHECK(total_length(lines) / static_cast<double>(segments) > 0.1);
-  // Connected pieces stay inside.
+  // Connected pieces stay inside, connectors within kConnectorSlack of the bead spacing.
+  const ExPolygons reach = offset(ring, kConnectorSlack * p.spacing + 1e-5);
   if (p.connect)
     for (const auto& l : lines)
-      for (std::size_t i = 1; i < l.size(); ++i) REQUIRE(segment_inside(grown, l[i - 1], l[i]));
+      for (std::size_t i = 1; i < l.size(); ++i) REQUIRE(segment_inside(reach, l[i - 1], l[i]));
 }
 
 TEST_CASE("gyroid infill lays the material of its density", "[toolpath][infill][gyroid]") {

@@ -82,7 +82,8 @@ TEST_CASE("connected lines stay inside, and keep the material", "[toolpath][infi
   const auto joined = fill_region(ring, p);
   CHECK(joined.size() < loose.size() / 3);  // far fewer travels
   for (const auto& l : joined)
-    for (std::size_t i = 1; i < l.size(); ++i) REQUIRE(segment_inside(offset(ring, 1e-5), l[i - 1], l[i]));
+    for (std::size_t i = 1; i < l.size(); ++i)
+      REQUIRE(segment_inside(offset(ring, kConnectorSlack * p.spacing + 1e-5), l[i - 1], l[i]));
   // Connectors add at most one spacing per join.
   CHECK(total_length(joined) >= total_length(loose));
   CHECK(total_length(joined) < total_length(loose) + static_cast<double>(loose.size()) * 2 * 0.45 / 0.3);
@@ -112,4 +113,32 @@ TEST_CASE("grid and concentric infill stay inside and fill at the density", "[to
   for (FillPattern f : {FillPattern::Rectilinear, FillPattern::Grid, FillPattern::Concentric, FillPattern::Gyroid,
                         FillPattern::Cubic})
     CHECK(parse_fill_pattern(to_string(f)) == f);
+}
+
+TEST_CASE("connectors join lines along a wavy edge, within the slack", "[toolpath][infill]") {
+  // A 17 x 13 mm rectangle whose edges zig-zag by 0.5 µm every 0.3 mm, as the edges of a
+  // layer marched on the MLS surface do (short chords of a curve): a connector along the
+  // edge crosses it again and again. Without the slack rectilinear fill came out in 10
+  // paths, gyroid in 9; the lines of one zig-zag are one path.
+  Polygon wavy;
+  auto edge = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
+    const Eigen::Vector2d along = b - a, out(along.y(), -along.x());
+    const int n = static_cast<int>(along.norm() / 0.3);
+    for (int k = 0; k < n; ++k) wavy.push_back(a + along * (static_cast<double>(k) / n) + (k % 2 ? 5e-4 : 0.0) * out.normalized());
+  };
+  edge({0, 0}, {17, 0});
+  edge({17, 0}, {17, 13});
+  edge({17, 13}, {0, 13});
+  edge({0, 13}, {0, 0});
+  const ExPolygons area_{{wavy, {}}};
+  InfillParams p;
+  p.density = 0.2;
+  p.pattern = GENERATE(FillPattern::Rectilinear, FillPattern::Gyroid);
+  p.z = 1.0;
+  CAPTURE(to_string(p.pattern));
+  const auto lines = fill_region(area_, p);
+  CHECK(lines.size() <= 2);
+  const ExPolygons reach = offset(area_, kConnectorSlack * p.spacing + 1e-5);
+  for (const auto& l : lines)
+    for (std::size_t i = 1; i < l.size(); ++i) REQUIRE(segment_inside(reach, l[i - 1], l[i]));
 }
