@@ -49,7 +49,17 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "skirt-distance", po::value(&t.skirt_distance)->default_value(6.0), "mm from the part")(
       "temperature", po::value(&g.temperature)->default_value(210.0), "hotend, °C")(
       "bed-temperature", po::value(&g.bed_temperature)->default_value(60.0), "°C")(
-      "fan-speed", po::value(&g.fan_speed)->default_value(100.0), "percent from layer 2 on (0: off)")(
+      "fan-speed", po::value(&o.fan_speed)->default_value(100.0),
+      "percent, from layer 2 on (0: no fan commands); the default of --min-fan-speed and --max-fan-speed")(
+      "fan-always-on", po::value(&g.fan.fan_always_on)->default_value(true)->implicit_value(true),
+      "the fan at --min-fan-speed on every layer after the first ones (PrusaSlicer's; 0: only short layers)")(
+      "min-fan-speed", po::value(&o.min_fan_speed), "percent: the fan on layers longer than --fan-below-layer-time")(
+      "max-fan-speed", po::value(&o.max_fan_speed), "percent: the fan on layers shorter than --slowdown-below-layer-time")(
+      "fan-below-layer-time", po::value(&g.fan.fan_below_layer_time)->default_value(60.0),
+      "s: shorter layers get more fan, up to --max-fan-speed")(
+      "disable-fan-first-layers", po::value(&g.fan.disable_fan_first_layers)->default_value(1), "layers without fan")(
+      "full-fan-speed-layer", po::value(&g.fan.full_fan_speed_layer)->default_value(0),
+      "the fan ramps up to full speed by this layer (0: no ramp)")(
       "retract-length", po::value(&g.retract_length)->default_value(0.8), "mm")(
       "retract-speed", po::value(&g.retract_speed)->default_value(35.0), "mm/s")(
       "retract-lift", po::value(&g.retract_lift)->default_value(0.0), "mm, z hop on retracted travels")(
@@ -125,6 +135,24 @@ void resolve_speeds(FdmOptions& o) {
   const bool percent = !o.first_layer_speed.empty() && o.first_layer_speed.back() == '%';
   g.first_layer_speed_fraction = percent ? speed_or_percent("first-layer-speed", o.first_layer_speed, 1.0) : 0.0;
   g.first_layer_speed = percent ? g.first_layer_speed : speed_or_percent("first-layer-speed", o.first_layer_speed, 1.0);
+}
+
+// The fan's settings: --min-fan-speed and --max-fan-speed default to --fan-speed, which
+// at 0 turns the fan commands off; each percentage 0-100, the layer counts 0 or more.
+void resolve_fan(FdmOptions& o) {
+  FanSettings& f = o.gcode.fan;
+  auto percent = [](const char* name, double v) {
+    if (!(v >= 0 && v <= 100)) throw InputError(std::string("--") + name + ": " + std::to_string(v) + ", expected 0 to 100 (percent)");
+    return v;
+  };
+  percent("fan-speed", o.fan_speed);
+  f.enabled = o.fan_speed > 0;
+  f.min_fan_speed = percent("min-fan-speed", std::isnan(o.min_fan_speed) ? o.fan_speed : o.min_fan_speed);
+  f.max_fan_speed = percent("max-fan-speed", std::isnan(o.max_fan_speed) ? o.fan_speed : o.max_fan_speed);
+  if (f.disable_fan_first_layers < 0 || f.full_fan_speed_layer < 0)
+    throw InputError("--disable-fan-first-layers, --full-fan-speed-layer: expected 0 or more layers");
+  if (!(f.fan_below_layer_time >= 0))
+    throw InputError("--fan-below-layer-time: expected 0 or more s");
 }
 
 std::string read_file(const std::string& option, const std::string& path) {
@@ -243,6 +271,7 @@ void finish_fdm_options(FdmOptions& o, double layer_height) {
   }
   finish_machine_limits(o);
   o.thumbnail_sizes = parse_thumbnail_sizes(o.thumbnails);
+  resolve_fan(o);
   if (g.cooling.slowdown_below_layer_time < 0 || !(g.cooling.min_print_speed > 0))
     throw InputError("--slowdown-below-layer-time: expected 0 or more s, --min-print-speed: a positive mm/s");
   if (!o.start_gcode_file.empty()) g.start_gcode = read_file("start-gcode", o.start_gcode_file);

@@ -2,6 +2,7 @@
 // The FDM options of `mlslice slice ... -o part.gcode`, named as PrusaSlicer names them so
 // that a user can carry settings over (also from an INI profile: --load).
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,10 @@ struct FdmOptions {
   // solid-infill-speed, the first layer of each role's own speed.
   std::string external_perimeter_speed = "25", solid_infill_speed = "20", top_solid_infill_speed = "15";
   std::string first_layer_speed = "30";
+  // --fan-speed (percent; 0: no fan commands) and PrusaSlicer's fan keys; min and max
+  // default to --fan-speed (NaN: not given).
+  double fan_speed = 100.0;
+  double min_fan_speed = NAN, max_fan_speed = NAN;
   std::string fill_pattern = "rectilinear";
   std::string seam_position = "aligned";
   std::string gcode_flavor = "marlin";

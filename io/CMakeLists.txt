@@ -8,6 +8,7 @@ add_library(mlslice_io
   cgal_kd_tree_index.cpp
   encode_png.cpp
   gcode_cooling.cpp
+  gcode_fan.cpp
   gcode_macro.cpp
   gcode_time_estimate.cpp
   json_writer.cpp

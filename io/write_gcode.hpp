@@ -9,6 +9,7 @@
 
 #include "core/print_path.hpp"
 #include "io/gcode_cooling.hpp"
+#include "io/gcode_fan.hpp"
 #include "io/gcode_time_estimate.hpp"
 #include "io/render_thumbnail.hpp"
 
@@ -39,7 +40,7 @@ struct GcodeSettings {
   // > 0: layer 1's extrusions run at this fraction of their role's speed instead
   // (PrusaSlicer's first_layer_speed as a percentage, "it will scale the default speeds").
   double first_layer_speed_fraction = 0.0;
-  double fan_speed = 100.0;         // percent from layer 2 on; 0: no fan commands
+  FanSettings fan;                  // the part-cooling fan per layer (io/gcode_fan.hpp)
   double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
   double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders
   std::string start_gcode, end_gcode;   // templates; empty: the defaults below

@@ -41,6 +41,7 @@ catch_discover_tests(mlslice_core_tests TEST_PREFIX "core: " EXTRA_ARGS ${catch_
 add_executable(mlslice_io_tests
   io/atomic_file_test.cpp
   io/cgal_kd_tree_index_test.cpp
+  io/gcode_fan_test.cpp
   io/gcode_macro_test.cpp
   io/gcode_time_estimate_test.cpp
   io/json_writer_test.cpp

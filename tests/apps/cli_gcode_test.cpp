@@ -362,7 +362,7 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
-  const std::string head = "warning: 163 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+  const std::string head = "warning: 157 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
                            "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
   const std::string g = slurp(d.file("b.gcode"));
@@ -512,4 +512,43 @@ TEST_CASE("a profile's before_layer_gcode and layer_gcode run at every layer cha
   CHECK(e.status == 1);
   CHECK(e.err.rfind("error: " + d.file("bad.ini") + ": layer_gcode, ", 0) == 0);
   CHECK_FALSE(std::filesystem::exists(d.file("c.gcode")));
+}
+
+TEST_CASE("a profile's fan settings: no fan on its first layers, then min, more on short layers", "[cli][gcode][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  // PrusaSlicer's PETG fan keys with more fan below 1000 s: every layer of the small box
+  // (well under a minute each) gets between min and max, nearer max the shorter it is.
+  spit(d.file("f.ini"),
+       "fan_always_on = 1\nmin_fan_speed = 30\nmax_fan_speed = 50\nfan_below_layer_time = 1000\n"
+       "disable_fan_first_layers = 3\n");
+  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("f.gcode"), "--load", d.file("f.ini"), "--layer-height",
+                         "0.2"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const std::string g = slurp(d.file("f.gcode"));
+  const std::size_t layer4 = g.find(";LAYER_CHANGE\n;Z:0.8\n");
+  REQUIRE(layer4 != std::string::npos);
+  CHECK(g.find("\nM106 ") > layer4);  // nothing before the fourth layer
+  CHECK(g.find("\nM106 ", layer4) < g.find(";LAYER_CHANGE", layer4 + 1));  // on at the fourth
+  int fans = 0;
+  for (std::size_t at = layer4; (at = g.find("\nM106 S", at)) != std::string::npos; ++at) {
+    const int percent = std::atoi(g.c_str() + g.find(" ; fan ", at) + 7);
+    CHECK(percent >= 47);  // 50 - 20 x (layer time - 5 s) / 995 s, the layers under 250 s
+    CHECK(percent <= 50);
+    ++fans;
+  }
+  CHECK(fans >= 1);
+  // Long layers (a threshold of 1 s for the slow-down and the fan): min from the fourth.
+  spit(d.file("l.ini"),
+       "fan_always_on = 1\nmin_fan_speed = 30\nmax_fan_speed = 50\nfan_below_layer_time = 1\n"
+       "disable_fan_first_layers = 3\nslowdown_below_layer_time = 1\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("l.gcode"), "--load", d.file("l.ini"), "--layer-height", "0.2"});
+  REQUIRE(r.status == 0);
+  const std::string l = slurp(d.file("l.gcode"));
+  CHECK(l.find("\nM106 S77 ; fan 30 %\n") > l.find(";LAYER_CHANGE\n;Z:0.8\n"));
+  CHECK(l.find("\nM106 S128") == std::string::npos);
+  // Bad values are one line.
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("x.gcode"), "--max-fan-speed", "150"});
+  CHECK(r.err == "error: --max-fan-speed: 150.000000, expected 0 to 100 (percent)\n");
 }
