@@ -85,9 +85,11 @@ void use_profile_templates(FdmOptions& fdm, const LoadedProfile& profile) {
        fdm.end_gcode_file.empty() ? profile.end_gcode_from + ": end_gcode" : fdm.end_gcode_file},
       {g.before_layer_gcode, profile.before_layer_gcode_from + ": before_layer_gcode"},
       {g.layer_gcode, profile.layer_gcode_from + ": layer_gcode"}};
-  for (const auto& [text, source] : templates) {
+  for (std::size_t t = 0; t < std::size(templates); ++t) {
+    const auto& [text, source] = templates[t];
+    const bool per_layer = t >= 2;  // these see layer_num and layer_z, the start and end ones do not
     try {
-      expand_template(text, layer_template_values(values, 0, 0.0));
+      expand_template(text, per_layer ? layer_template_values(values, 0, 0.0) : values);
     } catch (const std::invalid_argument& e) {
       throw InputError((source.rfind(": ", 0) == 0 ? "the default template" : source) + ", " + e.what());
     }
@@ -100,7 +102,7 @@ GcodeSummary write_gcode_checked(const std::string& path, const std::vector<Prin
   try {
     return write_gcode_file(path, print, g);
   } catch (const std::invalid_argument& e) {
-    throw InputError(path + ": the start or end G-code, " + e.what());
+    throw InputError(path + ": the G-code templates (start, end or per layer), " + e.what());
   }
 }
 
@@ -543,7 +545,14 @@ int run_slice(const Args& args) {
     // --cut: the print starts at the cut; below it lies the cap and the band where the
     // surface rounds the cap's edge (core/planar_cut.hpp).
     if (in.cut && in.cut->status == CutStatus::Ok) zmin = std::max(zmin, in.cut->z);
-    const double z0 = vm.count("z-origin") ? z_origin : zmin;
+    double z0 = vm.count("z-origin") ? z_origin : zmin;
+    if (in.cut && in.cut->status == CutStatus::Ok && z0 < in.cut->z) {
+      // Below the cut lie the cap and the band where the surface rounds its edge.
+      if (vm.count("z-origin"))
+        warn(file + ": --z-origin " + shortest(z_origin) + " lies below the cut (z = " + shortest(in.cut->z) +
+             " mm); the layers start at the cut");
+      z0 = in.cut->z;
+    }
     // G-code: a first layer of --first-layer-height, then --layer-height; each plane at the
     // middle of its layer (as PrusaSlicer slices).
     std::vector<double> print_top, print_height;
@@ -566,8 +575,8 @@ int run_slice(const Args& args) {
         heights.erase(std::remove_if(heights.begin(), heights.end(), [&](double z) { return z < in.cut->z; }),
                       heights.end());
         if (heights.size() < before)
-          warn(file + ": " + std::to_string(before - heights.size()) + " plane(s) of --planes lie below the cut (z = " +
-               shortest(in.cut->z) + " mm) and are not sliced");
+          warn(file + ": " + std::to_string(before - heights.size()) +
+               " plane(s) of --planes lie below the cut (z = " + shortest(in.cut->z) + " mm) and are not sliced");
       }
     }
     std::vector<std::size_t> preview;  // checked before the slicing, which takes the time

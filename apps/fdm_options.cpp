@@ -54,7 +54,8 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "fan-always-on", po::value(&g.fan.fan_always_on)->default_value(true)->implicit_value(true),
       "the fan at --min-fan-speed on every layer after the first ones (PrusaSlicer's; 0: only short layers)")(
       "min-fan-speed", po::value(&o.min_fan_speed), "percent: the fan on layers longer than --fan-below-layer-time")(
-      "max-fan-speed", po::value(&o.max_fan_speed), "percent: the fan on layers shorter than --slowdown-below-layer-time")(
+      "max-fan-speed", po::value(&o.max_fan_speed),
+      "percent: the fan on layers shorter than --slowdown-below-layer-time")(
       "fan-below-layer-time", po::value(&g.fan.fan_below_layer_time)->default_value(60.0),
       "s: shorter layers get more fan, up to --max-fan-speed")(
       "disable-fan-first-layers", po::value(&g.fan.disable_fan_first_layers)->default_value(1), "layers without fan")(
@@ -67,14 +68,14 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "travel-speed", po::value(&g.travel_speed)->default_value(130.0), "mm/s")(
       "perimeter-speed", po::value(&g.perimeter_speed)->default_value(45.0), "mm/s")(
       "external-perimeter-speed", po::value(&o.external_perimeter_speed)->default_value("25"),
-      "mm/s, or a percentage of --perimeter-speed (50%)")(
-      "infill-speed", po::value(&g.infill_speed)->default_value(80.0), "mm/s")(
+      "mm/s, or a percentage of --perimeter-speed (50%)")("infill-speed",
+                                                          po::value(&g.infill_speed)->default_value(80.0), "mm/s")(
       "solid-infill-speed", po::value(&o.solid_infill_speed)->default_value("20"),
-      "mm/s, or a percentage of --infill-speed")(
-      "top-solid-infill-speed", po::value(&o.top_solid_infill_speed)->default_value("15"),
-      "mm/s, or a percentage of --solid-infill-speed")(
+      "mm/s, or a percentage of --infill-speed")("top-solid-infill-speed",
+                                                 po::value(&o.top_solid_infill_speed)->default_value("15"),
+                                                 "mm/s, or a percentage of --solid-infill-speed")(
       "first-layer-speed", po::value(&o.first_layer_speed)->default_value("30"),
-      "mm/s (at most each feature's speed), or a percentage of each feature's speed")(
+      "mm/s for every first-layer extrusion, or a percentage of each feature's speed")(
       "gcode-flavor", po::value(&o.gcode_flavor)->default_value("marlin"), "marlin, reprap or klipper")(
       "use-relative-e-distances", po::bool_switch(&g.relative_e), "M83 relative E")(
       "start-gcode", po::value(&o.start_gcode_file), "start template file ({temperature} ...)")(
@@ -88,8 +89,8 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "cooling", po::value(&g.cooling.cooling)->default_value(true)->implicit_value(true),
       "slow down layers shorter than the time below (--cooling=0: off)")(
       "slowdown-below-layer-time", po::value(&g.cooling.slowdown_below_layer_time)->default_value(5.0),
-      "s: a faster layer is slowed down")(
-      "min-print-speed", po::value(&g.cooling.min_print_speed)->default_value(10.0), "mm/s: the slowest it gets");
+      "s: a faster layer is slowed down")("min-print-speed", po::value(&g.cooling.min_print_speed)->default_value(10.0),
+                                          "mm/s: the slowest it gets");
   // Machine limits: PrusaSlicer's keys, "normal,silent" values (the normal one is used).
   o.machine_limits.clear();
   for (const char* key : kMachineLimitKeys) o.machine_limits.emplace_back(key, std::nan(""));
@@ -121,7 +122,8 @@ double speed_or_percent(const std::string& option, const std::string& value, dou
   const bool percent = !v.empty() && v.back() == '%';
   if (percent) v.pop_back();
   const double x = parse_number(option, v);
-  if (!(x > 0)) throw InputError("--" + option + ": '" + value + "', expected a positive speed in mm/s or a percentage");
+  if (!(x > 0))
+    throw InputError("--" + option + ": '" + value + "', expected a positive speed in mm/s or a percentage");
   return percent ? x / 100.0 * base : x;
 }
 
@@ -129,7 +131,8 @@ double speed_or_percent(const std::string& option, const std::string& value, dou
 // solid infill's base is the solid infill's resolved speed).
 void resolve_speeds(FdmOptions& o) {
   GcodeSettings& g = o.gcode;
-  g.external_perimeter_speed = speed_or_percent("external-perimeter-speed", o.external_perimeter_speed, g.perimeter_speed);
+  g.external_perimeter_speed =
+      speed_or_percent("external-perimeter-speed", o.external_perimeter_speed, g.perimeter_speed);
   g.solid_infill_speed = speed_or_percent("solid-infill-speed", o.solid_infill_speed, g.infill_speed);
   g.top_solid_infill_speed = speed_or_percent("top-solid-infill-speed", o.top_solid_infill_speed, g.solid_infill_speed);
   const bool percent = !o.first_layer_speed.empty() && o.first_layer_speed.back() == '%';
@@ -142,7 +145,8 @@ void resolve_speeds(FdmOptions& o) {
 void resolve_fan(FdmOptions& o) {
   FanSettings& f = o.gcode.fan;
   auto percent = [](const char* name, double v) {
-    if (!(v >= 0 && v <= 100)) throw InputError(std::string("--") + name + ": " + std::to_string(v) + ", expected 0 to 100 (percent)");
+    if (!(v >= 0 && v <= 100))
+      throw InputError(std::string("--") + name + ": " + std::to_string(v) + ", expected 0 to 100 (percent)");
     return v;
   };
   percent("fan-speed", o.fan_speed);
@@ -151,8 +155,7 @@ void resolve_fan(FdmOptions& o) {
   f.max_fan_speed = percent("max-fan-speed", std::isnan(o.max_fan_speed) ? o.fan_speed : o.max_fan_speed);
   if (f.disable_fan_first_layers < 0 || f.full_fan_speed_layer < 0)
     throw InputError("--disable-fan-first-layers, --full-fan-speed-layer: expected 0 or more layers");
-  if (!(f.fan_below_layer_time >= 0))
-    throw InputError("--fan-below-layer-time: expected 0 or more s");
+  if (!(f.fan_below_layer_time >= 0)) throw InputError("--fan-below-layer-time: expected 0 or more s");
 }
 
 std::string read_file(const std::string& option, const std::string& path) {

@@ -10,8 +10,8 @@
 #include "core/input_error.hpp"
 #include "core/morse_analysis.hpp"
 #include "core/noise_estimate.hpp"
-#include "core/surface_fit.hpp"
 #include "core/spatial_sort.hpp"
+#include "core/surface_fit.hpp"
 #include "core/uniform_grid_index.hpp"
 #include "core/validate_cloud.hpp"
 #include "io/cgal_kd_tree_index.hpp"
@@ -28,7 +28,8 @@ po::options_description input_options_description(InputOptions& o) {
       "units", po::value(&o.units)->default_value("mm"), "units of the input: mm, inch or m (output is mm)")(
       "rotate-x", po::value(&o.rotate_x)->default_value(0.0), "rotate the part about x first, degrees")(
       "rotate-y", po::value(&o.rotate_y)->default_value(0.0), "then about y, degrees")(
-      "rotate", po::value(&o.rotate_z)->default_value(0.0), "then about z, degrees (PrusaSlicer's names; always x, y, z in that order)")(
+      "rotate", po::value(&o.rotate_z)->default_value(0.0),
+      "then about z, degrees (PrusaSlicer's names; always x, y, z in that order)")(
       "normals", po::value(&o.normals)->default_value("auto"),
       "auto (the file's if it has them, else estimate), file, or estimate")(
       "normal-k", po::value(&o.normal_k)->default_value(18), "neighbours for normal estimation")(
@@ -128,8 +129,8 @@ std::optional<double> cut_height(const PreparedInput& in, const InputOptions& o,
     const double z = std::stod(o.cut), margin = kCutMargin * in.h;
     if (!(lo + z < hi) || !(z > margin)) {
       std::ostringstream m;
-      m << std::setprecision(4) << "--cut: " << z << " mm, expected a height between " << margin
-        << " mm (2 h: the cap lies that far below the cut) and the part's " << hi - lo
+      m << std::setprecision(4) << "--cut: " << z << " mm, expected a height between " << margin << " mm ("
+        << kCutMargin << " h: the cap lies that far below the cut) and the part's " << hi - lo
         << " mm (above its lowest point), or auto";
       throw InputError(m.str());
     }
@@ -163,6 +164,15 @@ void drop_stray_samples(PreparedInput& in, const InputOptions& o, Rebuild&& rebu
     std::sort(drop.begin(), drop.end());
   }
   if (drop.empty()) return;
+  if (static_cast<double>(drop.size()) > kMaxStrayFraction * static_cast<double>(in.cloud.size())) {
+    std::ostringstream m;
+    m << std::setprecision(4) << in.path << ": " << drop.size() << " of " << in.cloud.size()
+      << " samples have fewer than " << kMinSupport << " others within " << MlsKernel{in.h}.cutoff()
+      << " mm or lie in small clusters: h = " << in.h << " mm does not fit samples " << in.average_spacing
+      << " mm apart (--mls-h too small?), or the scan is mostly noise";
+    throw InputError(m.str());
+  }
+  // The spacing and h stay as measured with the strays: they are under 5 % of the samples.
   in.cloud = without_samples(in.cloud, drop);
   rebuild_surface();
 }
@@ -175,7 +185,10 @@ void apply_cut(PreparedInput& in, const InputOptions& o, Rebuild&& rebuild_surfa
   const std::optional<double> z = cut_height(in, o, f);
   in.cut_automatic = o.cut == "auto";
   in.cut = PlanarCut{};
-  if (!z) return;
+  if (!z) {
+    in.cut->status = CutStatus::NotNeeded;
+    return;
+  }
   PlanarCut cut = cut_and_cap(*in.surface, f, *z, in.average_spacing);
   if (cut.status != CutStatus::Ok) {
     std::ostringstream m;
@@ -273,7 +286,7 @@ std::string describe_cut(const PreparedInput& in) {
   const PlanarCut& c = *in.cut;
   std::ostringstream m;
   m << std::setprecision(4) << in.path << ": ";
-  if (c.status != CutStatus::Ok) {
+  if (c.status == CutStatus::NotNeeded) {
     m << "--cut auto: the scan is closed, nothing cut";
     return m.str();
   }
@@ -295,11 +308,11 @@ std::vector<std::string> stray_warnings(const PreparedInput& in) {
   if (!s.small_clusters.empty()) {
     std::ostringstream m;
     m << std::setprecision(4) << s.small_clusters.size() << " small cluster(s) of samples (under "
-      << 100 * kSmallPartFraction << " % of the largest part's) " << (in.small_clusters_kept ? "kept as parts" : "not sliced")
-      << ": ";
+      << 100 * kSmallPartFraction << " % of the largest part's) "
+      << (in.small_clusters_kept ? "kept as parts" : "not sliced") << ": ";
     for (std::size_t k = 0; k < s.small_clusters.size() && k < 3; ++k)
-      m << (k ? ", " : "") << s.small_clusters[k].samples << " samples around " << format_point(s.small_clusters[k].centre)
-        << " mm";
+      m << (k ? ", " : "") << s.small_clusters[k].samples << " samples around "
+        << format_point(s.small_clusters[k].centre) << " mm";
     if (s.small_clusters.size() > 3) m << ", ...";
     m << (in.small_clusters_kept ? " (--keep-small-parts)" : "; --keep-small-parts slices them");
     out.push_back(m.str());

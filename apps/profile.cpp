@@ -20,6 +20,10 @@ constexpr const char* kPrusaSlicerKeys[] = {
 constexpr const char* kTextKeys[] = {"start_gcode", "end_gcode", "before_layer_gcode", "layer_gcode"};
 // PrusaSlicer keys whose percentage mlslice takes as a fraction of the same thing.
 constexpr const char* kFractionKeys[] = {"infill_overlap"};
+// PrusaSlicer's speeds that may be a percentage of another (apps/fdm_options.cpp resolves
+// them): checked here as a number or a number with '%', so that a bad one names the line.
+constexpr const char* kSpeedOrPercentKeys[] = {"external_perimeter_speed", "solid_infill_speed",
+                                               "top_solid_infill_speed", "first_layer_speed"};
 // Suggestions no farther than this many edits (a typo, not another word).
 constexpr std::size_t kMaxSuggestionEdits = 2;
 
@@ -80,6 +84,15 @@ bool listed(const char* const* begin, const char* const* end, const std::string&
 // extruder, or normal and silent mode) for a numeric option, a percentage as a fraction
 // for the keys that mean one.
 std::string option_value(const std::string& key, const std::string& value, bool numeric, const std::string& where) {
+  if (listed(std::begin(kSpeedOrPercentKeys), std::end(kSpeedOrPercentKeys), key)) {
+    std::string v = value;
+    if (!v.empty() && v.back() == '%') v.pop_back();
+    char* end = nullptr;
+    const double number = std::strtod(v.c_str(), &end);
+    if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(number) || !(number > 0))
+      throw InputError(where + ": " + key + " = " + value + ": expected a positive speed in mm/s or a percentage");
+    return value;
+  }
   if (!numeric) return value;
   std::string v = value.substr(0, value.find(','));
   const bool percent = !v.empty() && v.back() == '%';

@@ -372,9 +372,9 @@ int prepare(int argc, char** argv) {
       << "\nproperty double x\nproperty double y\nproperty double z\n";
   if (normals) ply << "property double nx\nproperty double ny\nproperty double nz\n";
   ply << "end_header\n" << rows.str();
-  std::printf("{\"closed\": %s, \"components\": %zu, \"euler\": %ld, \"genus\": %ld, \"faces\": %zu, \"points\": %zu}\n",
-              closed ? "true" : "false", components, chi, genus, static_cast<std::size_t>(mesh.number_of_faces()),
-              written);
+  std::printf(
+      "{\"closed\": %s, \"components\": %zu, \"euler\": %ld, \"genus\": %ld, \"faces\": %zu, \"points\": %zu}\n",
+      closed ? "true" : "false", components, chi, genus, static_cast<std::size_t>(mesh.number_of_faces()), written);
   return 0;
 }
 
@@ -385,8 +385,7 @@ int compare_cli(int argc, char** argv) {
   const std::vector<SliceLayer> got = read_cli(argv[3]);
   const double diagonal = diagonal_of(truth);
   const double from = std::stod(arg(argc, argv, "--from", "-1e300"));
-  truth.erase(std::remove_if(truth.begin(), truth.end(), [&](const SliceLayer& l) { return l.z < from; }),
-              truth.end());
+  truth.erase(std::remove_if(truth.begin(), truth.end(), [&](const SliceLayer& l) { return l.z < from; }), truth.end());
   print_comparison(compare(truth, got, diagonal), truth.size(), "");
   return 0;
 }

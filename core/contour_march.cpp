@@ -271,6 +271,20 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
   return found;
 }
 
+std::vector<std::uint32_t> seed_samples_near_plane(const PointCloud& cloud, const HeightFunction& f, double z,
+                                                   double h) {
+  std::vector<std::pair<double, std::uint32_t>> near;
+  for (std::uint32_t i = 0; i < cloud.size(); ++i) {
+    const double d = std::abs(f(cloud.points[i]) - z);
+    if (d < kSeedSlab * h && std::abs(cloud.normals[i].dot(f.d)) < kSeedFaceParallel) near.emplace_back(d, i);
+  }
+  std::sort(near.begin(), near.end());
+  std::vector<std::uint32_t> out;
+  out.reserve(near.size());
+  for (const auto& [d, i] : near) out.push_back(i);
+  return out;
+}
+
 void densify_contour(const Contour& c, double step, std::vector<Eigen::Vector3d>& out) {
   for (std::size_t i = 0; i < c.points.size(); ++i) {
     const Eigen::Vector3d& a = c.points[i];

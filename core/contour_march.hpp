@@ -5,6 +5,7 @@
 // n_p = n_H × (n_S × n_H) turned by a right angle in the plane: with outward normals this
 // runs counter-clockwise seen from +d around outer boundaries and clockwise around holes.
 // Every step is corrected back onto the plane and g = 0 by Newton within the plane.
+#include <cstdint>
 #include <vector>
 
 #include "core/height_function.hpp"
@@ -93,6 +94,15 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
 std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlane& plane,
                                       const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open,
                                       const std::vector<Contour>& known = {});
+
+// Seeds from the samples for a plane f = z: the samples within kSeedSlab h of it on faces
+// more than about 45° from parallel to it (|n·d| < kSeedFaceParallel), nearest first, as
+// indices into the cloud. A face parallel to the plane meets it nowhere, and seeds nothing
+// (measured: 30k face samples made a recovery take 3 s at 100k points).
+constexpr double kSeedSlab = 0.5;
+constexpr double kSeedFaceParallel = 0.7;
+std::vector<std::uint32_t> seed_samples_near_plane(const PointCloud& cloud, const HeightFunction& f, double z,
+                                                   double h);
 
 // Appends the points of the closed polygon c with extra points on its edges, so that no
 // two consecutive ones are more than `step` apart (for neighbour tests against a contour).

@@ -11,25 +11,6 @@ namespace mlslice {
 
 namespace {
 
-// Seeds of the cross-section: samples within kSeedSlab h of the plane on faces more than
-// about 45° from parallel to it (|n·d| < kFaceParallel), nearest first: a face parallel to
-// the plane meets it nowhere, as for the slicer's recovery seeds (core/slicer.cpp).
-constexpr double kSeedSlab = 0.5;
-constexpr double kFaceParallel = 0.7;
-
-std::vector<Eigen::Vector3d> seeds_near(const PointCloud& cloud, const HeightFunction& f, double z, double h) {
-  std::vector<std::pair<double, std::size_t>> near;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const double d = std::abs(f(cloud.points[i]) - z);
-    if (d < kSeedSlab * h && std::abs(cloud.normals[i].dot(f.d)) < kFaceParallel) near.emplace_back(d, i);
-  }
-  std::sort(near.begin(), near.end());
-  std::vector<Eigen::Vector3d> seeds;
-  seeds.reserve(near.size());
-  for (const auto& [d, i] : near) seeds.push_back(f.onto(cloud.points[i], z));
-  return seeds;
-}
-
 // The points of a square grid `spacing` apart (cell centres of the polygons' box) that lie
 // inside the polygons by the even-odd rule, row by row: a row's crossings with the edges,
 // sorted, bound the runs inside.
@@ -72,7 +53,9 @@ PlanarCut cut_and_cap(const MlsSurface& surface, const HeightFunction& f, double
   const double zc = cut.z_cap;
   const PointCloud& cloud = surface.cloud();
   // 1. The cross-section at the cap's plane, marched on the surface of the whole scan.
-  const std::vector<Eigen::Vector3d> seeds = seeds_near(cloud, f, zc, surface.h());
+  std::vector<Eigen::Vector3d> seeds;
+  for (const std::uint32_t i : seed_samples_near_plane(cloud, f, zc, surface.h()))
+    seeds.push_back(f.onto(cloud.points[i], zc));
   const std::vector<Contour> contours = march_from_seeds(surface, SlicePlane{f, zc}, seeds, march, cut.open_pieces);
   cut.contours = contours.size();
   if (cut.open_pieces > 0) {
@@ -109,8 +92,8 @@ PlanarCut cut_and_cap(const MlsSurface& surface, const HeightFunction& f, double
   return cut;
 }
 
-AutoCut auto_cut_height(const PointCloud& cloud, const OpenBoundary& boundary, const HeightFunction& f,
-                        double support, double h) {
+AutoCut auto_cut_height(const PointCloud& cloud, const OpenBoundary& boundary, const HeightFunction& f, double support,
+                        double h) {
   AutoCut cut;
   double lo = INFINITY, hi = -INFINITY;
   for (const Eigen::Vector3d& p : cloud.points) lo = std::min(lo, f(p)), hi = std::max(hi, f(p));

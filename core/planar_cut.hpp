@@ -20,20 +20,21 @@ namespace mlslice {
 
 enum class CutStatus {
   Ok,
+  NotNeeded,         // --cut auto on a closed scan: nothing cut
   NoCrossSection,    // the plane meets no surface (it lies below or above the part)
   OpenCrossSection,  // a marched piece of the cross-section did not close
 };
 
 struct PlanarCut {
   CutStatus status = CutStatus::NoCrossSection;
-  double z = 0.0;              // the cut's height f = z (mm): the print starts here
-  double z_cap = 0.0;          // the cap's plane, kCutMargin h below
-  PointCloud cloud;            // the samples at or above the cap's plane, then the cap's
-  std::size_t dropped = 0;     // samples below the cap's plane
+  double z = 0.0;           // the cut's height f = z (mm): the print starts here
+  double z_cap = 0.0;       // the cap's plane, kCutMargin h below
+  PointCloud cloud;         // the samples at or above the cap's plane, then the cap's
+  std::size_t dropped = 0;  // samples below the cap's plane
   std::size_t cap_samples = 0;
-  std::size_t contours = 0;    // closed contours of the cross-section
-  int open_pieces = 0;         // marched pieces that did not close
-  double cap_area = 0.0;       // mm², the filled area of the cross-section
+  std::size_t contours = 0;  // closed contours of the cross-section
+  int open_pieces = 0;       // marched pieces that did not close
+  double cap_area = 0.0;     // mm², the filled area of the cross-section
 };
 
 // The cap lies this many h below the cut. The MLS surface rounds the edge where the cap
@@ -73,7 +74,7 @@ struct AutoCut {
   double bottom = 0.0;  // the part's lowest and highest f (mm)
   double top = 0.0;
 };
-AutoCut auto_cut_height(const PointCloud& cloud, const OpenBoundary& boundary, const HeightFunction& f,
-                        double support, double h);
+AutoCut auto_cut_height(const PointCloud& cloud, const OpenBoundary& boundary, const HeightFunction& f, double support,
+                        double h);
 
 }  // namespace mlslice

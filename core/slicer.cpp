@@ -1,5 +1,6 @@
 #include "core/slicer.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -114,7 +115,8 @@ bool loop_near_contour(const LevelLoop& l, const Contour& c, double h) {
 // low-poly knob 0.55 mm above the grip's underside), taken point by point onto plane ∩
 // surface: each loop point refined within the plane (refine_on_plane), kept where it
 // lands within kBridgeReach h of the loop point (the loop lies within a grid cell,
-// 0.75 h, of the zero set), the loop point itself elsewhere. A loop is taken only if at
+// 0.75 h, of the zero set), left out elsewhere (a chord joins its refined neighbours: a
+// loop point kept beside refined ones makes a jagged, self-crossing polygon). A loop is taken only if at
 // least kBridgeRefined of its points refine so, and it is at least kBridgeMinLength h
 // long: the combinatorial surface's loops with no MLS zero set under them (between the
 // letters of a text, a few cells across) refine nowhere or are short, and are left out.
@@ -122,18 +124,49 @@ constexpr double kBridgeReach = 1.0;
 constexpr double kBridgeRefined = 0.7;
 constexpr double kBridgeMinLength = 8.0;
 
-bool bridge_loop(const MlsSurface& surface, const SlicePlane& plane, const LevelLoop& l, Contour& out) {
+constexpr std::size_t kBridgeMinPoints = 8;  // a loop of fewer points is no outline to follow
+
+bool bridge_loop(const MlsSurface& surface, const SlicePlane& plane, const LevelLoop& l, Contour& out, bool& raw) {
   const double h = surface.h();
-  if (l.length < kBridgeMinLength * h || l.points.size() < 8) return false;
+  if (l.length < kBridgeMinLength * h || l.points.size() < kBridgeMinPoints) return false;
   out = Contour{};
   std::size_t refined = 0;
+  std::vector<std::pair<std::size_t, Eigen::Vector3d>> grads;  // at the refined points
+  std::size_t last = 0;                                        // the loop point of the last refined point kept
   for (const Eigen::Vector3d& p : l.points) {
     const PlanePoint q = refine_on_plane(surface, plane, p);
     const bool on = q.status == PlanePointStatus::Ok && (q.x - p).norm() < kBridgeReach * h;
-    refined += on;
-    out.points.push_back(on ? q.x : plane.f.onto(p, plane.height));
+    if (!on) continue;  // the chord between its refined neighbours crosses the gap
+    ++refined;
+    // A refined point behind the last one along the loop (Newton within the plane moves
+    // each point to the zero set across it, not along it) would fold the polygon back.
+    if (!out.points.empty() && (q.x - out.points.back()).dot(p - l.points[last]) <= 0) continue;
+    last = static_cast<std::size_t>(&p - l.points.data());
+    grads.emplace_back(out.points.size(), q.grad);
+    out.points.push_back(q.x);
   }
   if (static_cast<double>(refined) < kBridgeRefined * static_cast<double>(l.points.size())) return false;
+  // The loops' orientation is the grid's, not the marching's: turned, where needed, to run
+  // along t = d × ∇g as marched contours do (core/contour_march.hpp: counter-clockwise
+  // around outer boundaries).
+  const std::size_t n = out.points.size();
+  double along = 0.0;
+  for (const auto& [i, g] : grads)
+    along += (out.points[(i + 1) % n] - out.points[(i + n - 1) % n]).dot(plane.f.d.cross(g));
+  if (along < 0) std::reverse(out.points.begin(), out.points.end());
+  // Where the refined points fold over one another (two branches of the zero set within
+  // reach of the same loop points, at a gap), the loop itself: a level set of the
+  // combinatorial surface, a simple polygon within a grid cell of the zero set.
+  Eigen::Vector3d u, v;
+  plane.f.frame(u, v);
+  std::vector<Eigen::Vector2d> flat;
+  for (const Eigen::Vector3d& p : out.points) flat.emplace_back(p.dot(u), p.dot(v));
+  raw = polygons_cross({flat});
+  if (raw) {
+    out.points.clear();
+    for (const Eigen::Vector3d& p : l.points) out.points.push_back(plane.f.onto(p, plane.height));
+    if (along < 0) std::reverse(out.points.begin(), out.points.end());
+  }
   out.status = ContourStatus::Closed;
   for (std::size_t i = 0; i < out.points.size(); ++i)
     out.length += (out.points[(i + 1) % out.points.size()] - out.points[i]).norm();
@@ -141,16 +174,37 @@ bool bridge_loop(const MlsSurface& surface, const SlicePlane& plane, const Level
 }
 
 // Every loop of at least kBridgeMinLength h that no contour of `contours` follows, bridged
-// (bridge_loop) and appended to `contours`; returns how many.
+// (bridge_loop) and appended to `contours` unless it crosses one of them (a loop point
+// left off the zero set can put it across a neighbour); returns how many.
 std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane& plane,
-                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours) {
+                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours,
+                                    std::size_t& raw_loops) {
+  raw_loops = 0;
   const double h = surface.h();
+  Eigen::Vector3d u, v;
+  plane.f.frame(u, v);
+  auto flat = [&](const Contour& c) {
+    std::vector<Eigen::Vector2d> q;
+    for (const Eigen::Vector3d& p : c.points) q.emplace_back(p.dot(u), p.dot(v));
+    return q;
+  };
+  std::vector<std::vector<Eigen::Vector2d>> in_plane;
+  for (const Contour& c : contours) in_plane.push_back(flat(c));
+  const bool crossing_before = polygons_cross(in_plane);
   std::vector<Contour> bridged;
   for (const LevelLoop& l : loops) {
     if (std::any_of(contours.begin(), contours.end(), [&](const Contour& c) { return loop_near_contour(l, c, h); }))
       continue;
     Contour c;
-    if (bridge_loop(surface, plane, l, c)) bridged.push_back(std::move(c));
+    bool raw = false;
+    if (!bridge_loop(surface, plane, l, c, raw)) continue;
+    raw_loops += raw;
+    in_plane.push_back(flat(c));
+    if (!crossing_before && polygons_cross(in_plane)) {
+      in_plane.pop_back();
+      continue;
+    }
+    bridged.push_back(std::move(c));
   }
   for (Contour& c : bridged) contours.push_back(std::move(c));
   return bridged.size();
@@ -358,8 +412,11 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       w << "; recovered with seeds all along the loops";
     } else {
       const std::size_t marched = again.size();
-      const std::size_t bridged = bridge_unfollowed_loops(surface, plane, loops, again);
-      if (bridged > 0) w << "; " << bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
+      std::size_t raw = 0;
+      const std::size_t bridged = bridge_unfollowed_loops(surface, plane, loops, again, raw);
+      if (bridged > 0)
+        w << "; " << bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
+      if (raw > 0) w << " (" << raw << " of them as the combinatorial surface's loop, within a grid cell of it)";
       if (static_cast<int>(again.size()) == layer.zeta) {
         layer.status = LayerStatus::Recovered;
         w << "; recovered";
@@ -383,17 +440,8 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   } else if (static_cast<int>(contours.size()) != layer.zeta) {
     // Recovery: seeds from every sample near the plane, nearest first.
     const PointCloud& cloud = surface.cloud();
-    std::vector<std::pair<double, std::uint32_t>> near;
-    for (std::uint32_t i = 0; i < cloud.size(); ++i) {
-      const double d = std::abs(f(cloud.points[i]) - zs);
-      // Samples on a face parallel to the plane seed nothing on it (there the plane meets
-      // no surface): only samples whose normal is more than ~45° from the plane's are
-      // tried (measured: 30k face samples made a recovery take 3 s at 100k points).
-      if (d < 0.5 * h && std::abs(cloud.normals[i].dot(f.d)) < 0.7) near.emplace_back(d, i);
-    }
-    std::sort(near.begin(), near.end());
     std::vector<Eigen::Vector3d> more = seeds;
-    for (const auto& [d, i] : near) more.push_back(cloud.points[i]);
+    for (const std::uint32_t k : seed_samples_near_plane(cloud, f, zs, h)) more.push_back(cloud.points[k]);
     int open = 0;
     std::vector<Contour> again = march_from_seeds(surface, plane, more, march, open, through_saddles);
     std::ostringstream w;

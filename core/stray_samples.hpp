@@ -32,11 +32,19 @@ struct SampleCluster {
   BoundingBox box;
 };
 
+// More than this fraction of a scan found stray means h does not fit the samples (a
+// --mls-h far under their spacing leaves most samples with too few neighbours within 3 h,
+// and splits the scan into clusters), not a scan's outliers, which are a fraction of a
+// percent (none of the corpus's 38 clouds has one): an error rather than dropping them.
+constexpr double kMaxStrayFraction = 0.05;
+
+// Indices refer to the cloud of the surface searched, before anything is dropped (and
+// before any later reordering of the cloud).
 struct StraySamples {
-  std::vector<std::uint32_t> outliers;       // in cloud order
-  std::vector<SampleCluster> small_clusters;  // largest first
-  std::vector<std::uint32_t> cluster_samples; // the clusters' samples, in cloud order
-  std::size_t parts = 0;                      // parts of the samples without the outliers
+  std::vector<std::uint32_t> outliers;         // in cloud order
+  std::vector<SampleCluster> small_clusters;   // largest first
+  std::vector<std::uint32_t> cluster_samples;  // the clusters' samples, in cloud order
+  std::size_t parts = 0;                       // parts of the samples without the outliers
 };
 
 // `part_radius`: the neighbour distance (mm) that joins samples into one part, at most the

@@ -14,7 +14,8 @@ int percent(double v) { return std::clamp(static_cast<int>(std::floor(v + 0.5)),
 int layer_fan_speed(const FanSettings& fan, const CoolingSettings& cooling, std::size_t layer, double layer_time) {
   if (!fan.enabled) return 0;
   // A ramp up to full_fan_speed_layer needs a first layer without fan.
-  const int first = fan.disable_fan_first_layers <= 0 && fan.full_fan_speed_layer > 0 ? 1 : fan.disable_fan_first_layers;
+  const int first =
+      fan.disable_fan_first_layers <= 0 && fan.full_fan_speed_layer > 0 ? 1 : fan.disable_fan_first_layers;
   const int id = static_cast<int>(layer);
   if (id < first) return 0;
   double speed = fan.fan_always_on ? fan.min_fan_speed : 0.0;

@@ -12,10 +12,10 @@
 namespace mlslice {
 
 struct FanSettings {
-  bool enabled = true;            // false: no fan commands at all (--fan-speed 0)
-  bool fan_always_on = true;      // PrusaSlicer's keys; the defaults are --fan-speed 100's:
-  double min_fan_speed = 100.0;   //   the fan at 100 % from the second layer on, whatever
-  double max_fan_speed = 100.0;   //   the layer's time
+  bool enabled = true;           // false: no fan commands at all (--fan-speed 0)
+  bool fan_always_on = true;     // PrusaSlicer's keys; the defaults are --fan-speed 100's:
+  double min_fan_speed = 100.0;  //   the fan at 100 % from the second layer on, whatever
+  double max_fan_speed = 100.0;  //   the layer's time
   double fan_below_layer_time = 60.0;
   int disable_fan_first_layers = 1;
   int full_fan_speed_layer = 0;

@@ -362,7 +362,8 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
     if (!g.before_layer_gcode.empty())
       template_lines(p, expand_template(g.before_layer_gcode, layer_template_values(values, k, l.z)));
     p.layer_z(l.z);
-    if (!g.layer_gcode.empty()) template_lines(p, expand_template(g.layer_gcode, layer_template_values(values, k, l.z)));
+    if (!g.layer_gcode.empty())
+      template_lines(p, expand_template(g.layer_gcode, layer_template_values(values, k, l.z)));
     p.lines().push_back(Line{});
     p.lines().back().fan = true;
     int object = -1;
@@ -380,9 +381,11 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
       p.text(";WIDTH:" + num(path.width, 3));
       const double epm = extrusion_per_mm(path.width, l.height, g.filament_diameter, g.extrusion_multiplier);
       const double role = role_speed(path.role, g);
-      const double speed = k != 0                           ? role
+      // PrusaSlicer's first_layer_speed: in mm/s every first-layer extrusion's, whatever its
+      // role; as a percentage a fraction of each role's.
+      const double speed = k != 0                             ? role
                            : g.first_layer_speed_fraction > 0 ? g.first_layer_speed_fraction * role
-                                                              : std::min(g.first_layer_speed, role);
+                                                              : g.first_layer_speed;
       p.travel(path.points.front(), path.travel_leaves_part);
       for (std::size_t i = 1; i < path.points.size(); ++i) p.extrude_to(path.points[i], epm, speed);
       if (path.closed) p.extrude_to(path.points.front(), epm, speed);

@@ -36,11 +36,11 @@ struct GcodeSettings {
   double retract_before_travel = 2.0;                  // mm: shorter travels do not retract
   double travel_speed = 130.0, perimeter_speed = 45.0, external_perimeter_speed = 25.0;
   double infill_speed = 80.0, solid_infill_speed = 20.0, top_solid_infill_speed = 15.0;
-  double first_layer_speed = 30.0;  // mm/s, every extrusion of layer 1 (at most its role's speed)
+  double first_layer_speed = 30.0;  // mm/s, every extrusion of layer 1 whatever its role (PrusaSlicer's)
   // > 0: layer 1's extrusions run at this fraction of their role's speed instead
   // (PrusaSlicer's first_layer_speed as a percentage, "it will scale the default speeds").
   double first_layer_speed_fraction = 0.0;
-  FanSettings fan;                  // the part-cooling fan per layer (io/gcode_fan.hpp)
+  FanSettings fan;  // the part-cooling fan per layer (io/gcode_fan.hpp)
   double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
   double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders
   std::string start_gcode, end_gcode;   // templates; empty: the defaults below

@@ -109,8 +109,7 @@ bool segment_inside(const ExPolygons& area, const Eigen::Vector2d& a, const Eige
   return true;
 }
 
-std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap,
-                                    double slack) {
+std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap, double slack) {
   const ExPolygons reach = slack > 0 ? offset(area, slack) : area;
   std::vector<Polyline> out;
   std::vector<bool> used(lines.size(), false);

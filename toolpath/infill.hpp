@@ -36,10 +36,11 @@ std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, dou
 // The connector may run up to `slack` (mm) outside `area`: the area of a sampled part's
 // layer has edges that wobble by up to the marching's chord tolerance, which a straight
 // connector along the edge crosses again and again (measured: on a rectangle whose edges
-// zig-zag by 0.5 µm, rectilinear fill came out in 10 paths instead of 1). Infill callers
-// pass kConnectorSlack x the bead spacing: the infill area already reaches into the
-// perimeters by the infill overlap (a quarter width by default), so the connector stays
-// on perimeter material.
+// zig-zag by 0.5 µm, rectilinear fill came out in 8 paths, gyroid in 6). Infill callers
+// pass kConnectorSlack x the bead spacing (0.04 mm at 0.45 mm beads): along a perimeter the
+// infill area already reaches into it by the infill overlap (a quarter width by default),
+// so the connector stays on perimeter material; along a boundary between sparse and solid
+// infill (no perimeter there) it may overlap the neighbouring fill by that much.
 constexpr double kConnectorSlack = 0.1;
 std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap,
                                     double slack = 0.0);

@@ -39,7 +39,9 @@ std::vector<Polyline> cubic_fill(const ExPolygons& area, const InfillParams& p) 
   // All three sets joined together, as PrusaSlicer joins them: the line ends of the three
   // sets alternate along the boundary, so a connector goes to the nearest end of any set, up
   // to two of rectilinear's spacings (spacing / density) long.
-  return p.connect ? connect_lines(std::move(lines), area, 2.0 * p.spacing / std::min(p.density, 1.0), kConnectorSlack * p.spacing) : lines;
+  return p.connect ? connect_lines(std::move(lines), area, 2.0 * p.spacing / std::min(p.density, 1.0),
+                                   kConnectorSlack * p.spacing)
+                   : lines;
 }
 
 }  // namespace mlslice

@@ -158,8 +158,9 @@ TEST_CASE("an open scan (a sphere with its cap below z = -5 missing): analyze an
     const std::string head = "error: " + f + ": the scan is not closed: ";
     // The rim lies in the sphere's lower half: the message names --cut auto and where it
     // would cut (the rim's top, about -4.9, plus 5 h).
-    const std::string middle = "; mlslice slices closed surfaces only: fill the hole or scan the missing side, or cut "
-                               "it off with --cut auto (it lies in the part's lower half: the cut would be at z = ";
+    const std::string middle =
+        "; mlslice slices closed surfaces only: fill the hole or scan the missing side, or cut "
+        "it off with --cut auto (it lies in the part's lower half: the cut would be at z = ";
     const std::string tail = " mm)\n";
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"slice", f, "-o", d.file("open.cli")},

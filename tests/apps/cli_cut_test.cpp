@@ -51,8 +51,8 @@ TEST_CASE("cut auto slices a torus with no bottom as the closed torus above the 
   CAPTURE(tilted);
   test::TempDir d;
   const std::string f = d.write("open.xyz", open_scan(ShapeKind::TorusFlat, 20000, [&](const Eigen::Vector3d& p) {
-    return p.z() < -3.5 + (tilted ? 0.05 * p.y() : 0.0);
-  }));
+                                  return p.z() < -3.5 + (tilted ? 0.05 * p.y() : 0.0);
+                                }));
   const auto r = run_mlslice({"slice", f, "-o", d.file("t.cli"), "--layer-height", "0.2", "--cut", "auto", "--report",
                               d.file("r.json"), "--progress", "none"});
   CAPTURE(r.err);
@@ -85,8 +85,8 @@ TEST_CASE("cut at a height Z cuts a closed part Z mm above its lowest point", "[
   test::TempDir d;
   const std::string f =
       d.write("torus.xyz", open_scan(ShapeKind::TorusFlat, 20000, [](const Eigen::Vector3d&) { return false; }));
-  const auto r = run_mlslice({"slice", f, "-o", d.file("t.cli"), "--layer-height", "0.2", "--cut", "3", "--progress",
-                              "none"});
+  const auto r =
+      run_mlslice({"slice", f, "-o", d.file("t.cli"), "--layer-height", "0.2", "--cut", "3", "--progress", "none"});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   const double cut = number_after(r.err, ": --cut: cut at z = ");
@@ -94,6 +94,12 @@ TEST_CASE("cut at a height Z cuts a closed part Z mm above its lowest point", "[
   const auto layers = test::parse_cli_ascii(slurp(d.file("t.cli")));
   REQUIRE(!layers.empty());
   CHECK(layers.front().z == Approx(cut + 0.1).margin(1e-6));
+  // A --z-origin below the cut would slice the cap: the layers start at the cut, with a warning.
+  const auto z = run_mlslice({"slice", f, "-o", d.file("z.cli"), "--layer-height", "0.2", "--cut", "3", "--z-origin",
+                              "-4", "--progress", "none"});
+  REQUIRE(z.status == 0);
+  CHECK(z.err.find("warning: " + f + ": --z-origin -4 lies below the cut (z = ") != std::string::npos);
+  CHECK(test::parse_cli_ascii(slurp(d.file("z.cli"))).front().z == Approx(cut + 0.1).margin(1e-6));
   // --cut auto on a closed scan cuts nothing and says so.
   const auto a = run_mlslice({"info", f, "--cut", "auto"});
   CHECK(a.status == 0);
@@ -120,10 +126,9 @@ TEST_CASE("cut: bad values, a hole no cut mends and a cut above the part are one
   // A hole in a side (the samples with x > 5 and |y| < 3 removed, through the torus's
   // outer wall from bottom to top): --cut auto cannot close it.
   const std::string side = d.write("side.xyz", open_scan(ShapeKind::TorusFlat, 8000, [](const Eigen::Vector3d& p) {
-    return p.x() > 5 && std::abs(p.y()) < 3;
-  }));
-  expect({"slice", side, "-o", d.file("t.cli"), "--cut", "auto"},
-         side + ": --cut auto: the scan's open boundary (");
+                                     return p.x() > 5 && std::abs(p.y()) < 3;
+                                   }));
+  expect({"slice", side, "-o", d.file("t.cli"), "--cut", "auto"}, side + ": --cut auto: the scan's open boundary (");
   const auto r = run_mlslice({"slice", side, "-o", d.file("t.cli"), "--cut", "auto"});
   CHECK(r.err.find(") does not lie in the lower half of the part (z ") != std::string::npos);
   CHECK(r.err.find("no cut closes it; fill the hole or scan the missing side\n") != std::string::npos);

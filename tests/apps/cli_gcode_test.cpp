@@ -164,7 +164,8 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
     std::string error;
   };
   const std::vector<Case> cases = {
-      {{"--load", d.file("bad.ini")}, "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty' (did you mean 'fill_density'?)\n"},
+      {{"--load", d.file("bad.ini")},
+       "error: " + d.file("bad.ini") + ":2: unknown key 'fill_densty' (did you mean 'fill_density'?)\n"},
       {{"--fill-density", "120%"}, "error: --fill-density: expected 0-100% or 0-1, got '120%'\n"},
       {{"--fill-pattern", "honeycomb"},
        "error: unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric, gyroid or cubic (an option "
@@ -362,8 +363,9 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
-  const std::string head = "warning: 157 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
-                           "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
+  const std::string head =
+      "warning: 157 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+      "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
   const std::string g = slurp(d.file("b.gcode"));
   // The profile's start G-code with its placeholders and {if} blocks evaluated ...
@@ -406,7 +408,12 @@ TEST_CASE("a profile's post_process is never run, and a typo gets the nearest ke
   CHECK(r.err == "error: " + d.file("n.ini") + ":1: first_layer_height = thick: expected a number\n");
   spit(d.file("s.ini"), "perimeter_speed = 50%\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("s.ini")});
-  CHECK(r.err == "error: " + d.file("s.ini") + ":1: perimeter_speed = 50%: a percentage is not taken here, expected a number\n");
+  CHECK(r.err ==
+        "error: " + d.file("s.ini") + ":1: perimeter_speed = 50%: a percentage is not taken here, expected a number\n");
+  spit(d.file("p.ini"), "solid_infill_speed = fast%\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("p.ini")});
+  CHECK(r.err == "error: " + d.file("p.ini") +
+                     ":1: solid_infill_speed = fast%: expected a positive speed in mm/s or a percentage\n");
   spit(d.file("m.ini"), "start_gcode = M104 S{if temperature > 200}1\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--load", d.file("m.ini")});
   CHECK(r.err == "error: " + d.file("m.ini") + ": start_gcode, the G-code template: an {if} has no {endif}\n");
@@ -489,8 +496,8 @@ TEST_CASE("a profile's before_layer_gcode and layer_gcode run at every layer cha
   spit(d.file("l.ini"),
        "before_layer_gcode = ;BEFORE_LAYER_CHANGE\\nG92 E0.0\\n;[layer_z]\\n\\n\n"
        "layer_gcode = ;AFTER_LAYER_CHANGE\\n;{layer_num + 1} of [total_layer_count]\\n\n");
-  const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", d.file("l.ini"),
-                              "--layer-height", "0.2"});
+  const auto r = run_mlslice(
+      {"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", d.file("l.ini"), "--layer-height", "0.2"});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.find("before_layer_gcode") == std::string::npos);  // used, not listed as ignored
@@ -514,7 +521,8 @@ TEST_CASE("a profile's before_layer_gcode and layer_gcode run at every layer cha
   CHECK_FALSE(std::filesystem::exists(d.file("c.gcode")));
 }
 
-TEST_CASE("a profile's fan settings: no fan on its first layers, then min, more on short layers", "[cli][gcode][profile]") {
+TEST_CASE("a profile's fan settings: no fan on its first layers, then min, more on short layers",
+          "[cli][gcode][profile]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
   // PrusaSlicer's PETG fan keys with more fan below 1000 s: every layer of the small box
@@ -522,14 +530,14 @@ TEST_CASE("a profile's fan settings: no fan on its first layers, then min, more 
   spit(d.file("f.ini"),
        "fan_always_on = 1\nmin_fan_speed = 30\nmax_fan_speed = 50\nfan_below_layer_time = 1000\n"
        "disable_fan_first_layers = 3\n");
-  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("f.gcode"), "--load", d.file("f.ini"), "--layer-height",
-                         "0.2"});
+  auto r = run_mlslice(
+      {"slice", d.file("b.ply"), "-o", d.file("f.gcode"), "--load", d.file("f.ini"), "--layer-height", "0.2"});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   const std::string g = slurp(d.file("f.gcode"));
   const std::size_t layer4 = g.find(";LAYER_CHANGE\n;Z:0.8\n");
   REQUIRE(layer4 != std::string::npos);
-  CHECK(g.find("\nM106 ") > layer4);  // nothing before the fourth layer
+  CHECK(g.find("\nM106 ") > layer4);                                       // nothing before the fourth layer
   CHECK(g.find("\nM106 ", layer4) < g.find(";LAYER_CHANGE", layer4 + 1));  // on at the fourth
   int fans = 0;
   for (std::size_t at = layer4; (at = g.find("\nM106 S", at)) != std::string::npos; ++at) {
@@ -543,7 +551,8 @@ TEST_CASE("a profile's fan settings: no fan on its first layers, then min, more 
   spit(d.file("l.ini"),
        "fan_always_on = 1\nmin_fan_speed = 30\nmax_fan_speed = 50\nfan_below_layer_time = 1\n"
        "disable_fan_first_layers = 3\nslowdown_below_layer_time = 1\n");
-  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("l.gcode"), "--load", d.file("l.ini"), "--layer-height", "0.2"});
+  r = run_mlslice(
+      {"slice", d.file("b.ply"), "-o", d.file("l.gcode"), "--load", d.file("l.ini"), "--layer-height", "0.2"});
   REQUIRE(r.status == 0);
   const std::string l = slurp(d.file("l.gcode"));
   CHECK(l.find("\nM106 S77 ; fan 30 %\n") > l.find(";LAYER_CHANGE\n;Z:0.8\n"));

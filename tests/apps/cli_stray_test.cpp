@@ -2,6 +2,7 @@
 // line: dropped with a warning and in the report, the part sliced as without them, and
 // --keep-small-parts.
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <sstream>
 
 #include "core/analytic_shape.hpp"
@@ -32,7 +33,8 @@ std::string scan_with_strays() {
   std::ostringstream s;
   s.precision(17);
   add_rows(s, sample_shape(*make_shape(ShapeKind::Sphere), 8000, 0.0, rng), Eigen::Vector3d::Zero());
-  const double off[7][3] = {{25, 0, 0}, {0, -22, 3}, {-18, 18, 0}, {0, 0, 40}, {12, 12, 12}, {-30, -5, -8}, {5, 5, -25}};
+  const double off[7][3] = {{25, 0, 0},   {0, -22, 3},   {-18, 18, 0}, {0, 0, 40},
+                            {12, 12, 12}, {-30, -5, -8}, {5, 5, -25}};
   for (const auto& o : off) s << o[0] << ' ' << o[1] << ' ' << o[2] << " 0 0 1\n";
   PointCloud small;
   for (int i = 0; i < 60; ++i) {
@@ -51,13 +53,14 @@ TEST_CASE("outliers and a small cluster are dropped with a warning, and the part
           "[cli][stray]") {
   test::TempDir d;
   const std::string f = d.write("scan.xyz", scan_with_strays());
-  const auto r = run_mlslice({"slice", f, "-o", d.file("s.cli"), "--layer-height", "0.5", "--report", d.file("r.json"),
-                              "--progress", "none"});
+  const auto r = run_mlslice(
+      {"slice", f, "-o", d.file("s.cli"), "--layer-height", "0.5", "--report", d.file("r.json"), "--progress", "none"});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.find("warning: " + f + ": 7 outlier sample(s) dropped (fewer than 6 other samples within ") !=
         std::string::npos);
-  CHECK(r.err.find("warning: " + f + ": 1 small cluster(s) of samples (under 1 % of the largest part's) not sliced: 60 "
+  CHECK(r.err.find("warning: " + f +
+                   ": 1 small cluster(s) of samples (under 1 % of the largest part's) not sliced: 60 "
                    "samples around (31.9") != std::string::npos);
   CHECK(r.err.find("; --keep-small-parts slices them\n") != std::string::npos);
   const std::string report = slurp(d.file("r.json"));
@@ -88,4 +91,19 @@ TEST_CASE("keep-small-parts keeps a small cluster as a part", "[cli][stray]") {
   CHECK(r.out.find("\"small_clusters_kept\": true") != std::string::npos);
   // The sphere's 8000 and the cluster's 60 remain; the 7 outliers do not.
   CHECK(r.out.find("\"points\": 8060") != std::string::npos);
+}
+
+TEST_CASE("an h far under the samples' spacing is an error, not most of the scan dropped", "[cli][stray][bad]") {
+  test::TempDir d;
+  const std::string f = d.write("scan.xyz", scan_with_strays());
+  // The sphere's spacing is about 0.35 mm: with h = 0.05 mm almost no sample has 6 others
+  // within 3 h.
+  const auto r = run_mlslice({"slice", f, "-o", d.file("s.cli"), "--mls-h", "0.05"});
+  CAPTURE(r.err);
+  CHECK(r.status == 1);
+  CHECK(r.err.rfind("error: " + f + ": ", 0) == 0);
+  CHECK(r.err.find(" samples have fewer than 6 others within 0.15 mm or lie in small clusters: h = 0.05 mm does not "
+                   "fit samples ") != std::string::npos);
+  CHECK(r.err.find(" mm apart (--mls-h too small?), or the scan is mostly noise\n") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(d.file("s.cli")));
 }

@@ -4,7 +4,8 @@
 
 using namespace mlslice;
 
-TEST_CASE("the fan by PrusaSlicer's rules: first layers off, always on at min, short layers up to max", "[io][gcode][fan]") {
+TEST_CASE("the fan by PrusaSlicer's rules: first layers off, always on at min, short layers up to max",
+          "[io][gcode][fan]") {
   // PrusaSlicer's PETG profile: min 30 %, max 50 %, more fan below 20 s, none on the first 3.
   FanSettings f;
   f.fan_always_on = true;
@@ -15,9 +16,9 @@ TEST_CASE("the fan by PrusaSlicer's rules: first layers off, always on at min, s
   CoolingSettings c;  // slow-down below 5 s
   CHECK(layer_fan_speed(f, c, 0, 100) == 0);
   CHECK(layer_fan_speed(f, c, 2, 1) == 0);
-  CHECK(layer_fan_speed(f, c, 3, 100) == 30);  // a long layer: min
-  CHECK(layer_fan_speed(f, c, 3, 20) == 30);   // at the threshold
-  CHECK(layer_fan_speed(f, c, 3, 12.5) == 40);  // half way from 20 s to 5 s: (30 + 50) / 2
+  CHECK(layer_fan_speed(f, c, 3, 100) == 30);       // a long layer: min
+  CHECK(layer_fan_speed(f, c, 3, 20) == 30);        // at the threshold
+  CHECK(layer_fan_speed(f, c, 3, 12.5) == 40);      // half way from 20 s to 5 s: (30 + 50) / 2
   CHECK(layer_fan_speed(f, c, 3, 5.0) == 30 + 20);  // at the slow-down time: max
   CHECK(layer_fan_speed(f, c, 3, 4.0) == 50);
   // Not always on: long layers without fan, short ones as before.
@@ -34,7 +35,7 @@ TEST_CASE("the fan by PrusaSlicer's rules: first layers off, always on at min, s
 }
 
 TEST_CASE("the fan ramps up to full_fan_speed_layer from the first layer with fan", "[io][gcode][fan]") {
-  FanSettings f;  // always on at 100 %
+  FanSettings f;                   // always on at 100 %
   f.disable_fan_first_layers = 0;  // a ramp forces the first layer off
   f.full_fan_speed_layer = 5;
   const CoolingSettings c;

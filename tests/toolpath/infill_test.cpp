@@ -110,21 +110,22 @@ TEST_CASE("grid and concentric infill stay inside and fill at the density", "[to
   CHECK(parse_fill_pattern("grid") == FillPattern::Grid);
   CHECK_THROWS_WITH(parse_fill_pattern("honeycomb"),
                     "unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric, gyroid or cubic");
-  for (FillPattern f : {FillPattern::Rectilinear, FillPattern::Grid, FillPattern::Concentric, FillPattern::Gyroid,
-                        FillPattern::Cubic})
+  for (FillPattern f :
+       {FillPattern::Rectilinear, FillPattern::Grid, FillPattern::Concentric, FillPattern::Gyroid, FillPattern::Cubic})
     CHECK(parse_fill_pattern(to_string(f)) == f);
 }
 
 TEST_CASE("connectors join lines along a wavy edge, within the slack", "[toolpath][infill]") {
   // A 17 x 13 mm rectangle whose edges zig-zag by 0.5 µm every 0.3 mm, as the edges of a
   // layer marched on the MLS surface do (short chords of a curve): a connector along the
-  // edge crosses it again and again. Without the slack rectilinear fill came out in 10
-  // paths, gyroid in 9; the lines of one zig-zag are one path.
+  // edge crosses it again and again. Without the slack rectilinear fill came out in 8
+  // paths, gyroid in 6 (measured with kConnectorSlack = 0); with it, at most 2.
   Polygon wavy;
   auto edge = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
     const Eigen::Vector2d along = b - a, out(along.y(), -along.x());
     const int n = static_cast<int>(along.norm() / 0.3);
-    for (int k = 0; k < n; ++k) wavy.push_back(a + along * (static_cast<double>(k) / n) + (k % 2 ? 5e-4 : 0.0) * out.normalized());
+    for (int k = 0; k < n; ++k)
+      wavy.push_back(a + along * (static_cast<double>(k) / n) + (k % 2 ? 5e-4 : 0.0) * out.normalized());
   };
   edge({0, 0}, {17, 0});
   edge({17, 0}, {17, 13});
