@@ -4,6 +4,8 @@
 #include "toolpath/infill_cubic.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "support/infill_params.hpp"
 #include <cmath>
 
 #include "support/polygons.hpp"
@@ -17,15 +19,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-InfillParams cubic(double density, double z) {
-  InfillParams p;
-  p.pattern = FillPattern::Cubic;
-  p.density = density;
-  p.spacing = 0.45;
-  p.z = z;
-  p.connect = false;
-  return p;
-}
+InfillParams cubic(double density, double z) { return test::sparse_infill(FillPattern::Cubic, density, z); }
 
 double total_length(const std::vector<Polyline>& ls) {
   double t = 0;
@@ -112,9 +106,12 @@ TEST_CASE("cubic infill lays the material of its density", "[toolpath][infill][c
   CHECK(ratio == Approx(1.0).epsilon(0.03));
 }
 
-TEST_CASE("cubic layers with the same z give the same paths, whatever the layer index", "[toolpath][infill][cubic]") {
+TEST_CASE("gyroid and cubic layers with the same z give the same paths, whatever the layer index",
+          "[toolpath][infill][cubic][gyroid]") {
   const ExPolygons ring{{square(0, 0, 25), {reversed(square(8, 8, 6))}}};
   InfillParams p = cubic(0.25, 2.6);
+  p.pattern = GENERATE(FillPattern::Cubic, FillPattern::Gyroid);
+  CAPTURE(to_string(p.pattern));
   p.connect = true;
   p.layer = 2;
   const auto a = fill_region(ring, p);
@@ -122,7 +119,7 @@ TEST_CASE("cubic layers with the same z give the same paths, whatever the layer 
   const auto b = fill_region(ring, p);
   REQUIRE(!a.empty());
   CHECK(a == b);
-  // A layer higher, every set has moved.
+  // A layer higher, the pattern has moved.
   p.z += 0.2;
   CHECK(fill_region(ring, p) != a);
 }

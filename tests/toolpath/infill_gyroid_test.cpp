@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+
+#include "support/infill_params.hpp"
 #include <cmath>
 
 #include "support/polygons.hpp"
@@ -49,15 +51,7 @@ std::vector<Polyline> moved(std::vector<Polyline> ls, const Eigen::Vector2d& by)
   return ls;
 }
 
-InfillParams gyroid(double density, double z) {
-  InfillParams p;
-  p.pattern = FillPattern::Gyroid;
-  p.density = density;
-  p.spacing = 0.45;
-  p.z = z;
-  p.connect = false;
-  return p;
-}
+InfillParams gyroid(double density, double z) { return test::sparse_infill(FillPattern::Gyroid, density, z); }
 
 }  // namespace
 
@@ -146,14 +140,3 @@ TEST_CASE("gyroid curves follow z and repeat every 2 pi scale, fixed to the bed"
   CHECK(farthest_vertex(fill_region(far, gyroid(density, z)), moved(here, {period, -period})) < 0.0125);
 }
 
-TEST_CASE("gyroid layers with the same z give the same paths, whatever the layer index", "[toolpath][infill][gyroid]") {
-  const ExPolygons ring{{square(0, 0, 25), {reversed(square(8, 8, 6))}}};
-  InfillParams p = gyroid(0.15, 3.7);
-  p.connect = true;
-  p.layer = 3;
-  const auto a = fill_region(ring, p);
-  p.layer = 18;
-  const auto b = fill_region(ring, p);
-  REQUIRE(!a.empty());
-  CHECK(a == b);
-}
