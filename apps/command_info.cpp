@@ -181,6 +181,7 @@ int run_info(const Args& args) {
   if (!in.size_warning.empty()) std::cerr << "warning: " << file << ": " << in.size_warning << "\n";
   for (const std::string& w : stray_warnings(in)) std::cerr << "warning: " << file << ": " << w << "\n";
   if (!describe_cut(in).empty()) std::cerr << describe_cut(in) << "\n";
+  if (!cut_warning(in).empty()) std::cerr << "warning: " << file << ": " << cut_warning(in) << "\n";
   Timer t;
   const ProbeReport probe = probe_projection(in, probes);
   in.timing.emplace_back("projection", t.lap());

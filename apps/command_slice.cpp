@@ -519,6 +519,7 @@ int run_slice(const Args& args) {
     }
     for (const std::string& w : stray_warnings(in)) warn(file + ": " + w);
     if (!describe_cut(in).empty()) err << describe_cut(in) << "\n";
+    if (!cut_warning(in).empty()) warn(file + ": " + cut_warning(in));
     require_closed(in);
     meter.update(job, "analysis");
     StageTimes timing = in.timing;

@@ -189,6 +189,10 @@ void apply_cut(PreparedInput& in, const InputOptions& o, Rebuild&& rebuild_surfa
     in.cut->status = CutStatus::NotNeeded;
     return;
   }
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Eigen::Vector3d& p : in.cloud.points) lo = std::min(lo, f(p)), hi = std::max(hi, f(p));
+  // How high the open boundary reaches (--cut auto: the cut less the support and margin).
+  in.boundary_fraction = (*z - MlsKernel{in.h}.cutoff() - kCutMargin * in.h - lo) / (hi - lo);
   PlanarCut cut = cut_and_cap(*in.surface, f, *z, in.average_spacing);
   if (cut.status != CutStatus::Ok) {
     std::ostringstream m;
@@ -333,6 +337,16 @@ void write_stray_json(JsonWriter& j, const PreparedInput& in) {
   j.end_object();
 }
 
+std::string cut_warning(const PreparedInput& in) {
+  if (!in.cut || in.cut->status != CutStatus::Ok || !in.cut_automatic || in.boundary_fraction <= kHighBoundaryFraction)
+    return "";
+  std::ostringstream m;
+  m << std::setprecision(3) << "--cut auto: the open boundary reaches " << 100 * in.boundary_fraction
+    << " % of the part's height, and the cut is at z = " << in.cut->z
+    << " mm: is it a hole low in a side rather than a missing bottom?";
+  return m.str();
+}
+
 void write_cut_json(JsonWriter& j, const PreparedInput& in) {
   if (!in.cut) return;
   const PlanarCut& c = *in.cut;
@@ -340,7 +354,9 @@ void write_cut_json(JsonWriter& j, const PreparedInput& in) {
   j.field("automatic", in.cut_automatic).field("applied", c.status == CutStatus::Ok);
   if (c.status == CutStatus::Ok) {
     j.field("z", c.z).field("dropped_samples", c.dropped).field("cap_samples", c.cap_samples);
-    j.field("contours", c.contours).field("cap_area_mm2", c.cap_area);
+    j.field("contours", c.contours)
+        .field("cap_area_mm2", c.cap_area)
+        .field("boundary_height_fraction", in.boundary_fraction);
   }
   j.end_object();
 }

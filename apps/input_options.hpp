@@ -93,6 +93,7 @@ struct PreparedInput {
   // NoCrossSection, z unset). `cut_automatic`: the height came from --cut auto.
   std::optional<PlanarCut> cut;
   bool cut_automatic = false;
+  double boundary_fraction = 0.0;  // --cut auto: how high the open boundary reaches, of the part's height
   StageTimes timing;
 };
 
@@ -109,6 +110,12 @@ std::vector<std::string> stray_warnings(const PreparedInput& in);
 
 // The report's "stray" object.
 void write_stray_json(JsonWriter& j, const PreparedInput& in);
+
+// --cut auto on an open boundary reaching above kHighBoundaryFraction of the part's height
+// (the lower half is accepted): a warning, the boundary may be a hole low in a side rather
+// than a missing bottom; or "". The corpus's open scans reach 10 % (flat) to 19 % (tilted).
+constexpr double kHighBoundaryFraction = 0.2;
+std::string cut_warning(const PreparedInput& in);
 
 // The report's "cut" object (nothing without --cut).
 void write_cut_json(JsonWriter& j, const PreparedInput& in);

@@ -60,6 +60,9 @@ TEST_CASE("cut auto slices a torus with no bottom as the closed torus above the 
   const double cut = number_after(r.err, ": --cut auto: cut at z = ");
   CHECK(cut > -3.5);
   CHECK(cut < (tilted ? 0.5 : -0.5));
+  // The rim reaches 6 % (flat) or 15 % (tilted: -3.5 + 0.05 x 14 mm) of the torus's 8 mm:
+  // no warning (above 20 % one asks whether it is a side's hole: the next test).
+  CHECK(r.err.find(": --cut auto: the open boundary reaches ") == std::string::npos);
   const std::string report = slurp(d.file("r.json"));
   const std::string cut_object = report.substr(report.find("\"cut\": {"));
   CHECK(cut_object.find("\"automatic\": true") < cut_object.find('}'));
@@ -100,6 +103,16 @@ TEST_CASE("cut at a height Z cuts a closed part Z mm above its lowest point", "[
   REQUIRE(z.status == 0);
   CHECK(z.err.find("warning: " + f + ": --z-origin -4 lies below the cut (z = ") != std::string::npos);
   CHECK(test::parse_cli_ascii(slurp(d.file("z.cli"))).front().z == Approx(cut + 0.1).margin(1e-6));
+  // A hole in the outer wall from 19 % to 44 % of the height (z -2.5 to -0.5): in the lower
+  // half, so --cut auto cuts above it, with a warning that the boundary reaches high.
+  const std::string high = d.write("high.xyz", open_scan(ShapeKind::TorusFlat, 20000, [](const Eigen::Vector3d& p) {
+                                     return p.x() > 10 && std::abs(p.y()) < 3 && p.z() > -2.5 && p.z() < -0.5;
+                                   }));
+  const auto h = run_mlslice({"slice", high, "-o", d.file("h.cli"), "--cut", "auto", "--progress", "none"});
+  CAPTURE(h.err);
+  CHECK(h.status == 0);
+  CHECK(h.err.find("warning: " + high + ": --cut auto: the open boundary reaches ") != std::string::npos);
+  CHECK(h.err.find(" mm: is it a hole low in a side rather than a missing bottom?\n") != std::string::npos);
   // --cut auto on a closed scan cuts nothing and says so.
   const auto a = run_mlslice({"info", f, "--cut", "auto"});
   CHECK(a.status == 0);

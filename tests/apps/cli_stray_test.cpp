@@ -91,6 +91,18 @@ TEST_CASE("keep-small-parts keeps a small cluster as a part", "[cli][stray]") {
   CHECK(r.out.find("\"small_clusters_kept\": true") != std::string::npos);
   // The sphere's 8000 and the cluster's 60 remain; the 7 outliers do not.
   CHECK(r.out.find("\"points\": 8060") != std::string::npos);
+  // Sliced, the cluster is a part of its own: the layers through it have a second contour,
+  // around x = 32.
+  const auto s =
+      run_mlslice({"slice", f, "-o", d.file("k.cli"), "--keep-small-parts", "--planes", "0.05", "--progress", "none"});
+  CAPTURE(s.err);
+  REQUIRE(s.status == 0);
+  const auto layers = test::parse_cli_ascii(slurp(d.file("k.cli")));
+  REQUIRE(layers.size() == 1);
+  REQUIRE(layers[0].polylines.size() == 2);
+  int far = 0;
+  for (const auto& poly : layers[0].polylines) far += poly.front().x() > 25;
+  CHECK(far == 1);
 }
 
 TEST_CASE("an h far under the samples' spacing is an error, not most of the scan dropped", "[cli][stray][bad]") {

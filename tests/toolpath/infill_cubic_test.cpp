@@ -4,10 +4,9 @@
 #include "toolpath/infill_cubic.hpp"
 
 #include <catch2/catch.hpp>
-
-#include "support/infill_params.hpp"
 #include <cmath>
 
+#include "support/infill_params.hpp"
 #include "support/polygons.hpp"
 #include "toolpath/polygon_ops.hpp"
 

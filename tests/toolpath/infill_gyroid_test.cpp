@@ -5,10 +5,9 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
-
-#include "support/infill_params.hpp"
 #include <cmath>
 
+#include "support/infill_params.hpp"
 #include "support/polygons.hpp"
 #include "toolpath/polygon_ops.hpp"
 
@@ -139,4 +138,3 @@ TEST_CASE("gyroid curves follow z and repeat every 2 pi scale, fixed to the bed"
   const ExPolygons far{{moved({sq.front().outer}, {period, -period}).front(), {}}};
   CHECK(farthest_vertex(fill_region(far, gyroid(density, z)), moved(here, {period, -period})) < 0.0125);
 }
-
