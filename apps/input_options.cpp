@@ -192,7 +192,7 @@ void apply_cut(PreparedInput& in, const InputOptions& o, Rebuild&& rebuild_surfa
   double lo = INFINITY, hi = -INFINITY;
   for (const Eigen::Vector3d& p : in.cloud.points) lo = std::min(lo, f(p)), hi = std::max(hi, f(p));
   // How high the open boundary reaches (--cut auto: the cut less the support and margin).
-  in.boundary_fraction = (*z - MlsKernel{in.h}.cutoff() - kCutMargin * in.h - lo) / (hi - lo);
+  if (in.cut_automatic) in.boundary_fraction = (*z - MlsKernel{in.h}.cutoff() - kCutMargin * in.h - lo) / (hi - lo);
   PlanarCut cut = cut_and_cap(*in.surface, f, *z, in.average_spacing);
   if (cut.status != CutStatus::Ok) {
     std::ostringstream m;
