@@ -242,7 +242,7 @@ TEST_CASE("real parts at 100k points: a contour marching breaks off is taken fro
   const auto c = run_program(MLSLICE_CORPUS_TOOL, {"compare", base + ".slices.txt", d.file("l.cli")});
   REQUIRE(c.status == 0);
   CAPTURE(c.out);
-  // 99 exact (98 without bridging); the worst distance, 40.8 % of the diagonal, is the
+  // 100 exact (98 without bridging); the worst distance, 40.8 % of the diagonal, is the
   // layer 0.1 mm over the grip's top, where a contour marched on a spurious loop stands
   // for the ball's outline (right in count) and the bridged outline would cross it.
   CHECK(json_number(c.out, "exact_layers") >= 99);
