@@ -122,9 +122,8 @@ std::string format_point(const Eigen::Vector3d& p) {
 
 // --cut's plane (f = z), or nullopt for --cut auto on a closed scan. Throws InputError
 // when --cut auto finds no cut that would close the scan, or a height is above the part.
-std::optional<double> cut_height(const PreparedInput& in, const InputOptions& o, const HeightFunction& f) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Eigen::Vector3d& p : in.cloud.points) lo = std::min(lo, f(p)), hi = std::max(hi, f(p));
+std::optional<double> cut_height(const PreparedInput& in, const InputOptions& o, const HeightFunction& f, double lo,
+                                 double hi) {
   if (o.cut != "auto") {
     const double z = std::stod(o.cut), margin = kCutMargin * in.h;
     if (!(lo + z < hi) || !(z > margin)) {
@@ -182,15 +181,15 @@ void drop_stray_samples(PreparedInput& in, const InputOptions& o, Rebuild&& rebu
 template <class Rebuild>
 void apply_cut(PreparedInput& in, const InputOptions& o, Rebuild&& rebuild_surface) {
   const HeightFunction f;  // the cut is horizontal, after the rotation options
-  const std::optional<double> z = cut_height(in, o, f);
+  double lo = INFINITY, hi = -INFINITY;  // the part's heights before the cut
+  for (const Eigen::Vector3d& p : in.cloud.points) lo = std::min(lo, f(p)), hi = std::max(hi, f(p));
+  const std::optional<double> z = cut_height(in, o, f, lo, hi);
   in.cut_automatic = o.cut == "auto";
   in.cut = PlanarCut{};
   if (!z) {
     in.cut->status = CutStatus::NotNeeded;
     return;
   }
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Eigen::Vector3d& p : in.cloud.points) lo = std::min(lo, f(p)), hi = std::max(hi, f(p));
   // How high the open boundary reaches (--cut auto: the cut less the support and margin).
   if (in.cut_automatic) in.boundary_fraction = (*z - MlsKernel{in.h}.cutoff() - kCutMargin * in.h - lo) / (hi - lo);
   PlanarCut cut = cut_and_cap(*in.surface, f, *z, in.average_spacing);

@@ -19,6 +19,11 @@ std::size_t count_sample_parts(const MlsSurface& surface, double radius);
 // by the same rule.
 std::vector<std::uint32_t> label_sample_parts(const MlsSurface& surface, double radius);
 
+// The same, and in `support` every sample's number of other samples within the surface's
+// cutoff (the one neighbour query per sample gives both).
+std::vector<std::uint32_t> label_sample_parts(const MlsSurface& surface, double radius,
+                                              std::vector<std::uint32_t>& support);
+
 // The part of the sample nearest to `x` among those within the surface's cutoff, or -1 if
 // none is.
 int nearest_sample_part(const MlsSurface& surface, const std::vector<std::uint32_t>& labels,

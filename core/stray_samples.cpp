@@ -6,29 +6,16 @@
 
 namespace mlslice {
 
-namespace {
-
-// Samples with fewer than kMinSupport others within the surface's cutoff.
-std::vector<std::uint32_t> find_outliers(const MlsSurface& surface) {
-  const PointCloud& cloud = surface.cloud();
-  std::vector<std::uint32_t> out, nb;
-  for (std::uint32_t i = 0; i < cloud.size(); ++i) {
-    surface.neighbours(cloud.points[i], nb);
-    if (nb.size() < kMinSupport + 1) out.push_back(i);  // the sample itself is among them
-  }
-  return out;
-}
-
-}  // namespace
-
 StraySamples find_stray_samples(const MlsSurface& surface, double part_radius) {
   StraySamples s;
   const PointCloud& cloud = surface.cloud();
-  s.outliers = find_outliers(surface);
+  // One neighbour query per sample: its parts, and the others within the cutoff.
+  std::vector<std::uint32_t> support;
+  const std::vector<std::uint32_t> label = label_sample_parts(surface, part_radius, support);
   std::vector<char> outlier(cloud.size(), 0);
-  for (std::uint32_t i : s.outliers) outlier[i] = 1;
+  for (std::uint32_t i = 0; i < cloud.size(); ++i)
+    if (support[i] < kMinSupport) outlier[i] = 1, s.outliers.push_back(i);
   // Parts of the remaining samples, their sizes and boxes.
-  const std::vector<std::uint32_t> label = label_sample_parts(surface, part_radius);
   std::size_t labels = 0;
   for (std::uint32_t l : label) labels = std::max<std::size_t>(labels, l + 1);
   std::vector<SampleCluster> part(labels);
