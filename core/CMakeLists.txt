@@ -32,6 +32,7 @@ add_library(mlslice_core
   stray_samples.cpp
   uniform_grid_index.cpp
   validate_cloud.cpp
+  zero_set_orientation.cpp
 )
 target_include_directories(mlslice_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mlslice_core PUBLIC Eigen3::Eigen)

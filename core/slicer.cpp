@@ -12,6 +12,7 @@
 #include "core/saddle_contours.hpp"
 #include "core/signed_area.hpp"
 #include "core/uniform_grid_index.hpp"
+#include "core/zero_set_orientation.hpp"
 
 namespace mlslice {
 
@@ -75,13 +76,25 @@ const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
   return c;
 }
 
-// The level-set loops at zs on the combinatorial surface's components that count.
-std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, double zs) {
+// The level-set loops at zs on the combinatorial surface's components that count, less
+// those that are no part of the MLS surface (energy maxima along n: pockets inside walls
+// thinner than the kernel, core/zero_set_orientation.hpp).
+std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs) {
   std::vector<LevelLoop> loops = c.levels->loops(zs);
   loops.erase(std::remove_if(loops.begin(), loops.end(),
-                             [&](const LevelLoop& l) { return c.topology.components[l.component].negligible; }),
+                             [&](const LevelLoop& l) {
+                               return c.topology.components[l.component].negligible ||
+                                      !is_surface_loop(surface, l.points);
+                             }),
               loops.end());
   return loops;
+}
+
+// Marched contours that are no part of the MLS surface (as level_loops) are dropped.
+void drop_artefact_contours(const MlsSurface& surface, std::vector<Contour>& contours) {
+  contours.erase(std::remove_if(contours.begin(), contours.end(),
+                                [&](const Contour& c) { return !is_surface_loop(surface, c.points); }),
+                 contours.end());
 }
 
 // Seeds along every loop, about a quarter h apart (recovery: a loop whose first point
@@ -234,10 +247,10 @@ std::string loop_disagreement(const std::vector<LevelLoop>& loops, const std::ve
 // NearEvent: when its marched count equals ζ (ok) and ζ differs a band below or above, and
 // when it differs from ζ (mismatch) but equals the count a band below or above, the grid
 // having put the event on the other side of the plane from the MLS surface.
-void note_near_event(const CombinatorialAnalysis& c, double zs, double h, Layer& layer) {
-  const double band = kEventBand * h;
-  const int below = static_cast<int>(level_loops(c, zs - band).size());
-  const int above = static_cast<int>(level_loops(c, zs + band).size());
+void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs, Layer& layer) {
+  const double band = kEventBand * surface.h();
+  const int below = static_cast<int>(level_loops(c, surface, zs - band).size());
+  const int above = static_cast<int>(level_loops(c, surface, zs + band).size());
   const int marched = static_cast<int>(layer.contours.size());
   const bool near = layer.status == LayerStatus::Ok ? below != layer.zeta || above != layer.zeta
                                                       : marched == below || marched == above;
@@ -296,7 +309,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   const CombinatorialAnalysis* comb = certifying_surface(analysis);
   std::vector<LevelLoop> loops;
   if (comb) {
-    loops = level_loops(*comb, zs);
+    loops = level_loops(*comb, surface, zs);
     layer.zeta = static_cast<int>(loops.size());
   }
   SlicePlane plane{f, zs};
@@ -351,6 +364,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     }
   }
   std::vector<Contour> contours = march_from_seeds(surface, plane, seeds, march, layer.open_pieces, through_saddles);
+  if (comb) drop_artefact_contours(surface, contours);
   // Paper, "When slicing plane contains degenerate region": next to a degenerate entity
   // (between it and the plane where its boundary contours were found, the band where the
   // MLS surface rounds a sharp edge and marching may not close) the entity's boundary is
@@ -407,6 +421,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     w << "z = " << z << ": " << contours.size() << " contour(s) from one seed per loop, ζ = " << layer.zeta;
     int open = 0;
     std::vector<Contour> again = march_from_seeds(surface, plane, dense_loop_seeds(loops, h), march, open, through_saddles);
+    drop_artefact_contours(surface, again);
     if (static_cast<int>(again.size()) == layer.zeta) {
       layer.status = LayerStatus::Recovered;
       w << "; recovered with seeds all along the loops";
@@ -580,7 +595,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   if (!comb && !analysis.failures.empty() && layer.status != LayerStatus::Mismatch)
     layer.status = LayerStatus::Unverified;
   if (comb && (layer.status == LayerStatus::Ok || layer.status == LayerStatus::Mismatch))
-    note_near_event(*comb, zs, h, layer);
+    note_near_event(*comb, surface, zs, layer);
   // Next to one of the surface's own critical heights the slab of the coverage test holds
   // the near-tangent surface about it, far along the plane from the contour (measured:
   // 30 samples 3 h off the contour 2e-3 h under a trefoil saddle); there it is not run.

@@ -33,6 +33,7 @@ add_executable(mlslice_core_tests
   core/surface_fit_test.cpp
   core/uniform_grid_index_test.cpp
   core/validate_cloud_test.cpp
+  core/zero_set_orientation_test.cpp
 )
 target_link_libraries(mlslice_core_tests PRIVATE mlslice_core mlslice_test_main)
 catch_discover_tests(mlslice_core_tests TEST_PREFIX "core: " EXTRA_ARGS ${catch_warnings})

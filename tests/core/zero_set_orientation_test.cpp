@@ -1,0 +1,68 @@
+#include "core/zero_set_orientation.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support/fixtures.hpp"
+
+using namespace mlslice;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A loop of `count` points around the z axis in the plane z = 0, each at the radius where g
+// changes sign between r0 and r1 along its ray (bisection to 1e-9 h).
+std::vector<Eigen::Vector3d> zero_loop(const MlsSurface& surface, double r0, double r1, int count) {
+  std::vector<Eigen::Vector3d> loop;
+  for (int k = 0; k < count; ++k) {
+    const double a = 2.0 * kPi * k / count;
+    const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0.0);
+    double lo = r0, hi = r1;
+    const double g_lo = surface.evaluate(lo * dir, MlsOrder::Value).g;
+    REQUIRE(g_lo * surface.evaluate(hi * dir, MlsOrder::Value).g < 0);
+    while (hi - lo > 1e-9 * surface.h()) {
+      const double mid = 0.5 * (lo + hi);
+      (surface.evaluate(mid * dir, MlsOrder::Value).g * g_lo > 0 ? lo : hi) = mid;
+    }
+    loop.push_back(0.5 * (lo + hi) * dir);
+  }
+  return loop;
+}
+
+}  // namespace
+
+TEST_CASE("the sphere's equator on the MLS surface is an energy minimum along n all round", "[orientation]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const double h = s.h;
+  const std::vector<Eigen::Vector3d> equator = zero_loop(*s.surface, 10.0 - 0.5 * h, 10.0 + 0.5 * h, 200);
+  CHECK(energy_minimum_fraction(*s.surface, equator) == 1.0);
+  CHECK(is_surface_loop(*s.surface, equator));
+}
+
+TEST_CASE("the false zero sheet about h outside the sphere is an energy maximum and no surface loop", "[orientation]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const double h = s.h;
+  // g = Σ 2 θ_i d_i (1 − d_i²/h²) vanishes again near d = h (docs/mls-surface.md).
+  const std::vector<Eigen::Vector3d> outside = zero_loop(*s.surface, 10.0 + 0.6 * h, 10.0 + 1.6 * h, 200);
+  for (const Eigen::Vector3d& p : outside) REQUIRE(p.norm() > 10.0 + 0.5 * h);
+  CHECK(energy_minimum_fraction(*s.surface, outside) == 0.0);
+  CHECK_FALSE(is_surface_loop(*s.surface, outside));
+}
+
+TEST_CASE("the orientation test does not depend on which way the normals point", "[orientation]") {
+  auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  PointCloud flipped = s.cloud;
+  for (Eigen::Vector3d& n : flipped.normals) n = -n;
+  const MlsSurface inward(flipped, *s.index, s.h);
+  const std::vector<Eigen::Vector3d> equator = zero_loop(inward, 10.0 - 0.5 * s.h, 10.0 + 0.5 * s.h, 200);
+  CHECK(energy_minimum_fraction(inward, equator) == 1.0);
+}
+
+TEST_CASE("a loop where the MLS does not evaluate is no surface loop", "[orientation]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  std::vector<Eigen::Vector3d> far;
+  for (int k = 0; k < 40; ++k) far.emplace_back(100.0 + k, 0.0, 0.0);
+  CHECK(energy_minimum_fraction(*s.surface, far) == 0.0);
+  CHECK(energy_minimum_fraction(*s.surface, {}) == 0.0);
+}
