@@ -10,8 +10,14 @@ namespace mlslice {
 
 namespace {
 constexpr double kFoldedBackCos = -0.5;  // normals more than 120° apart: folded back
-// ... and closer to this tangent plane than this fraction of the radius: the far side of a
-// tube or of a thick wall (a cut-open torus's inner wall) stays out, so its rim is found.
+// ... and one of the two closer to the other's tangent plane than this fraction of the
+// radius: the far side of a tube or of a thick wall (a cut-open torus's inner wall), far
+// from both planes, stays out, so its rim is found. Either plane: along an acute edge (a
+// cube's face meeting a spherical cavity at 36°, OpenSCAD's example004) the other face
+// leaves this sample's plane at the edge's angle, so within the radius it rises above
+// this fraction of it, while this sample, next to the edge, lies close to the other
+// face's plane (measured: 230 samples along example004's six circles taken for an open
+// boundary when only this sample's plane was asked).
 constexpr double kFoldedThin = 0.2;
 }  // namespace
 
@@ -53,14 +59,16 @@ OpenBoundary find_open_boundary(const PointCloud& cloud, const SpatialIndex& ind
       // back over a knife edge (a blade tapering to an edge) or on the far face of a thin
       // wall: its projection lands among this face's own samples, behind the edge, so it is
       // mirrored through this sample to the side it continues on, when it lies within
-      // kFoldedThin x the radius of this tangent plane (the sheet is that thin here). (Measured on the corpus
+      // kFoldedThin x the radius of this tangent plane or this sample within as much of
+      // its plane (the sheet is that thin here, or the two faces meet at an edge here). (Measured on the corpus
       // heat sink's blade, bench/corpus: 26 samples along its 0.3 mm edge were taken for an
       // open boundary before.) Cost: a hole in one face of a wall thinner than the radius
       // is not seen; the far face fills it.
       const Eigen::Vector3d q = cloud.points[j] - p;
       const double facing = cloud.normals[j].dot(nu);
       const Eigen::Vector3d t = cloud.normals[j] - facing * nu;
-      const bool folded = facing < kFoldedBackCos && std::abs(q.dot(nu)) < kFoldedThin * radius;
+      const double off_plane = std::min(std::abs(q.dot(nu)), std::abs(q.dot(cloud.normals[j])));
+      const bool folded = facing < kFoldedBackCos && off_plane < kFoldedThin * radius;
       const Eigen::Vector3d d = folded ? Eigen::Vector3d(-(q - q.dot(nu) * nu)) : Eigen::Vector3d(q - q.dot(nu) * t);
       const double x = d.dot(u), y = d.dot(v);
       const double l1 = std::abs(x) + std::abs(y);

@@ -85,3 +85,59 @@ TEST_CASE("a hole the MLS surface cannot span is found, one it spans is not, and
   wide.normals.push_back(Eigen::Vector3d(0, 0, 1));
   CHECK(boundary(wide, s.h).samples.size() == b.samples.size());
 }
+
+namespace {
+
+// A closed triangular prism with an apex edge of `apex_deg` (a wedge, or a blade without
+// its tip face), sampled uniformly by area with its face normals; `with_end` false leaves
+// the far end cap out (a cut-open wedge).
+PointCloud sample_wedge(double apex_deg, std::size_t n, bool with_end) {
+  const double half = 0.5 * apex_deg * 3.14159265358979323846 / 180.0;
+  const double length = 20.0, width = 20.0;
+  const Eigen::Vector2d b(length * std::cos(half), length * std::sin(half));  // (x, z); the apex at 0
+  const Eigen::Vector2d c(b.x(), -b.y());
+  const double side = length * width, back = 2.0 * b.y() * width, cap = b.x() * b.y();
+  const double total = 2.0 * side + back + 2.0 * cap;
+  Random rng(11);
+  PointCloud cloud;
+  while (cloud.size() < n) {
+    const double pick = rng.uniform(0.0, total), y = rng.uniform(0.0, width);
+    Eigen::Vector3d p, nrm;
+    if (pick < 2.0 * side) {  // the two faces meeting at the apex
+      const Eigen::Vector2d e = pick < side ? b : c;
+      const double t = rng.uniform(0.0, 1.0);
+      p = Eigen::Vector3d(t * e.x(), y, t * e.y());
+      nrm = Eigen::Vector3d(-e.y(), 0.0, e.x()).normalized() * (pick < side ? 1.0 : -1.0);
+    } else if (pick < 2.0 * side + back) {
+      p = Eigen::Vector3d(b.x(), y, rng.uniform(c.y(), b.y()));
+      nrm = Eigen::Vector3d(1, 0, 0);
+    } else {  // an end cap: uniform in the triangle (0, b, c)
+      double s = rng.uniform(0.0, 1.0), t = rng.uniform(0.0, 1.0);
+      if (s + t > 1.0) s = 1.0 - s, t = 1.0 - t;
+      const Eigen::Vector2d q = s * b + t * c;
+      const bool far = pick > 2.0 * side + back + cap;
+      if (far && !with_end) continue;
+      p = Eigen::Vector3d(q.x(), far ? width : 0.0, q.y());
+      nrm = Eigen::Vector3d(0, far ? 1.0 : -1.0, 0);
+    }
+    cloud.points.push_back(p);
+    cloud.normals.push_back(nrm);
+  }
+  return cloud;
+}
+
+}  // namespace
+
+TEST_CASE("a closed wedge's acute apex edge is no open boundary, and its missing end cap is", "[boundary]") {
+  // 36°: the angle at which OpenSCAD's example004 (a cube less a sphere) has its faces meet
+  // the cavity; 20°: a blade. Both ends of the prism are 90° edges, its back edges acute.
+  const double apex = GENERATE(36.0, 20.0);
+  const PointCloud closed = sample_wedge(apex, 20000, true);
+  const double h = 2.0 * test::average_spacing(closed, 2.0);  // the command line's clean h
+  CAPTURE(apex, h);
+  CHECK(boundary(closed, h).samples.size() == 0);
+  const PointCloud open = sample_wedge(apex, 20000, false);
+  const OpenBoundary rim = boundary(open, h);
+  CHECK(rim.samples.size() >= 4 * kOpenBoundaryMinSamples);
+  CHECK(rim.min.y() > 20.0 - kBoundaryRadiusFactor * h);  // all on the open end
+}
