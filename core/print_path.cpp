@@ -14,6 +14,8 @@ const char* to_string(PathRole role) {
       return "Top solid infill";
     case PathRole::InternalInfill:
       return "Internal infill";
+    case PathRole::BridgeInfill:
+      return "Bridge infill";
     case PathRole::Skirt:
       return "Skirt";
   }

@@ -7,7 +7,7 @@
 
 namespace mlslice {
 
-enum class PathRole { ExternalPerimeter, Perimeter, SolidInfill, TopSolidInfill, InternalInfill, Skirt };
+enum class PathRole { ExternalPerimeter, Perimeter, SolidInfill, TopSolidInfill, InternalInfill, BridgeInfill, Skirt };
 
 // PrusaSlicer's ;TYPE: names (print-farm tools and G-code viewers read them).
 const char* to_string(PathRole role);
@@ -17,6 +17,11 @@ struct ExtrusionPath {
   std::vector<Eigen::Vector2d> points;  // bed coordinates, mm
   bool closed = false;                  // a loop: the last point connects back to the first
   double width = 0.45;                  // mm
+  // The bead's cross-section: a rounded rectangle of `width` by the layer height
+  // (PrusaSlicer's model), or a round thread of diameter `width` (PrusaSlicer's thick
+  // bridges), times `flow_ratio` (PrusaSlicer's bridge_flow_ratio on thin bridges).
+  bool round_bead = false;
+  double flow_ratio = 1.0;
   // The travel to this path's first point leaves the part (crosses a boundary of the
   // layer's region): the writer retracts (and lifts) before it.
   bool travel_leaves_part = true;

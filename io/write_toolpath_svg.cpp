@@ -22,6 +22,8 @@ const char* colour(PathRole r) {
       return "#f04040";
     case PathRole::InternalInfill:
       return "#b03029";
+    case PathRole::BridgeInfill:
+      return "#4d80ba";  // PrusaSlicer's "Bridge infill" (0.30, 0.50, 0.73)
     case PathRole::Skirt:
       return "#00876e";
   }

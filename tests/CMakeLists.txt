@@ -57,6 +57,7 @@ catch_discover_tests(mlslice_io_tests TEST_PREFIX "io: " EXTRA_ARGS ${catch_warn
 
 # toolpath/: regions, offsets, perimeters, infill, solid layers (Clipper).
 add_executable(mlslice_toolpath_tests
+  toolpath/bridges_test.cpp
   toolpath/fdm_toolpaths_test.cpp
   toolpath/hatching_test.cpp
   toolpath/infill_cubic_test.cpp

@@ -4,6 +4,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 
 add_library(mlslice_toolpath
+  bridge_direction.cpp
+  bridges.cpp
   fdm_toolpaths.cpp
   hatching.cpp
   infill.cpp

@@ -1,7 +1,9 @@
 #pragma once
-// FDM toolpaths for every layer: perimeters, solid and sparse infill, skirt, in print order.
+// FDM toolpaths for every layer: perimeters, bridges (toolpath/bridges.hpp), solid and sparse
+// infill, skirt, in print order.
 // Option names follow PrusaSlicer's (apps/ maps --perimeters etc. onto these fields).
 #include "core/print_path.hpp"
+#include "toolpath/bridges.hpp"
 #include "toolpath/infill.hpp"
 #include "toolpath/polygon_set.hpp"
 #include "toolpath/seam.hpp"
@@ -21,6 +23,7 @@ struct FdmToolpathSettings {
   double infill_overlap = 0.25;  // of the bead spacing: infill reaches into the innermost perimeter
   int skirts = 1;
   double skirt_distance = 6.0;  // mm from the first layer's outline
+  BridgeSettings bridges;
   unsigned threads = 0;
 };
 

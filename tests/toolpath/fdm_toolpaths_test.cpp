@@ -1,6 +1,7 @@
 // The toolpaths of a box with a hole, layer by layer: every extrusion inside the contour
 // (the bead's edge no more than half a width out), infill inside the inner boundary, solid
-// layers at the bottom and top, and a skirt on the first layer only.
+// layers at the bottom and top (the first top one bridged over the sparse infill), and a
+// skirt on the first layer only.
 #include "toolpath/fdm_toolpaths.hpp"
 
 #include <catch2/catch.hpp>
@@ -32,7 +33,7 @@ TEST_CASE("box with a hole: paths inside the part, solid bottom and top, skirt",
   const ExPolygons infill_ok = offset(ring, -inner_inset - 0.5 * sp + s.infill_overlap * sp + 1e-5);
   for (std::size_t k = 0; k < layers.size(); ++k) {
     CAPTURE(k);
-    double solid_len = 0, sparse_len = 0;
+    double solid_len = 0, sparse_len = 0, bridge_len = 0;
     int skirts = 0, external = 0;
     for (const ExtrusionPath& p : layers[k].paths) {
       if (p.role == PathRole::Skirt) {
@@ -41,15 +42,19 @@ TEST_CASE("box with a hole: paths inside the part, solid bottom and top, skirt",
       }
       external += p.role == PathRole::ExternalPerimeter;
       for (const auto& q : p.points) REQUIRE(contains(centre_ok, q));
-      const bool infill =
-          p.role == PathRole::SolidInfill || p.role == PathRole::TopSolidInfill || p.role == PathRole::InternalInfill;
+      const bool infill = p.role == PathRole::SolidInfill || p.role == PathRole::TopSolidInfill ||
+                          p.role == PathRole::InternalInfill || p.role == PathRole::BridgeInfill;
       if (infill)
         for (const auto& q : p.points) REQUIRE(contains(infill_ok, q));
       double len = 0;
       for (std::size_t i = 1; i < p.points.size(); ++i) len += (p.points[i] - p.points[i - 1]).norm();
       if (p.role == PathRole::InternalInfill) sparse_len += len;
       if (p.role == PathRole::SolidInfill || p.role == PathRole::TopSolidInfill) solid_len += len;
+      // The first solid layer over sparse infill is bridged (0.45 mm apart): the same area.
+      if (p.role == PathRole::BridgeInfill) solid_len += len * bridge_flow(s.bridges, w, sp).spacing / sp;
+      if (p.role == PathRole::BridgeInfill) bridge_len += len;
     }
+    CHECK((bridge_len > 0) == (k == 9));
     CHECK(skirts == (k == 0 ? 1 : 0));
     CHECK(external == 2);  // around the outside and around the hole
     const bool solid = k < 3 || k >= 9;
