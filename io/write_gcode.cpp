@@ -70,6 +70,13 @@ double extrusion_per_mm(double width, double height, double filament_diameter, d
   return bead * multiplier / (kPi * filament_diameter * filament_diameter / 4.0);
 }
 
+double path_extrusion_per_mm(const ExtrusionPath& path, double height, double filament_diameter, double multiplier) {
+  const double flow = path.flow_ratio * multiplier;
+  if (!path.round_bead) return extrusion_per_mm(path.width, height, filament_diameter, flow);
+  const double bead = kPi * path.width * path.width / 4.0;
+  return bead * flow / (kPi * filament_diameter * filament_diameter / 4.0);
+}
+
 std::string format_duration(double seconds) {
   long s = std::lround(seconds);
   const long d = s / 86400;
@@ -110,6 +117,8 @@ double role_speed(PathRole r, const GcodeSettings& g) {
       return g.top_solid_infill_speed;
     case PathRole::InternalInfill:
       return g.infill_speed;
+    case PathRole::BridgeInfill:
+      return g.bridge_speed;
   }
   return g.perimeter_speed;
 }
@@ -127,6 +136,9 @@ struct Line {
   bool reset_e = false;    // G92 E0 (absolute E restarts)
   bool progress = false;   // M73 P<percent> R<minutes left>, from the times before it
   bool fan = false;        // where the layer's fan command goes, once its time is known (text: "" for none)
+  // A fan line where a run of bridge paths starts (+1: the bridge fan) or ends (-1: back to
+  // the layer's fan); 0: the layer's own fan line.
+  int bridge_fan = 0;
 };
 
 // Lays the print out as lines: travels with retraction and lift, extrusions, layer
@@ -163,11 +175,13 @@ class Planner {
     if (retract) filament_move(g_.retract_length);
   }
 
-  void extrude_to(const Eigen::Vector2d& to, double e_per_mm, double speed) {
+  // `slowable`: the cooling may slow it down (not a bridge).
+  void extrude_to(const Eigen::Vector2d& to, double e_per_mm, double speed, bool slowable = true) {
     const double len = (to - pos_).norm();
     if (len < 1e-9) return;
     Line l;
-    l.move = l.has_xy = l.extrusion = true;
+    l.move = l.has_xy = true;
+    l.extrusion = slowable;
     l.to = {to.x(), to.y(), z_};
     l.de = len * e_per_mm;
     l.feed = speed;
@@ -185,6 +199,14 @@ class Planner {
       l.reset_e = true;
       lines_.push_back(l);
     }
+  }
+
+  // A fan line filled in once the layer's time is known (bridge: +1 start, -1 end of bridges).
+  void fan_line(int bridge) {
+    Line l;
+    l.fan = true;
+    l.bridge_fan = bridge;
+    lines_.push_back(l);
   }
 
   void set_position(const Eigen::Vector2d& p) { pos_ = p; }
@@ -364,14 +386,17 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
     p.layer_z(l.z);
     if (!g.layer_gcode.empty())
       template_lines(p, expand_template(g.layer_gcode, layer_template_values(values, k, l.z)));
-    p.lines().push_back(Line{});
-    p.lines().back().fan = true;
+    p.fan_line(0);
     int object = -1;
+    bool bridging = false;  // inside a run of bridge paths (the bridge fan on)
     for (const ExtrusionPath& path : l.paths) {
       if (path.points.size() < 2) continue;
+      const bool bridge = path.role == PathRole::BridgeInfill;
       const int next = labels && path.object >= 0 && static_cast<std::size_t>(path.object) < g.object_names.size()
                            ? path.object
                            : -1;
+      // A run of bridges ends inside its object's block (a host may skip the block).
+      if (bridging && (!bridge || next != object)) p.fan_line(-1), bridging = false;
       if (next != object) {
         if (object >= 0) close_object(p, g, object);
         if (next >= 0) open_object(p, g, next);
@@ -379,7 +404,7 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
       }
       p.text(";TYPE:" + std::string(to_string(path.role)));
       p.text(";WIDTH:" + num(path.width, 3));
-      const double epm = extrusion_per_mm(path.width, l.height, g.filament_diameter, g.extrusion_multiplier);
+      const double epm = path_extrusion_per_mm(path, l.height, g.filament_diameter, g.extrusion_multiplier);
       const double role = role_speed(path.role, g);
       // PrusaSlicer's first_layer_speed: in mm/s every first-layer extrusion's, whatever its
       // role; as a percentage a fraction of each role's.
@@ -387,9 +412,13 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
                            : g.first_layer_speed_fraction > 0 ? g.first_layer_speed_fraction * role
                                                               : g.first_layer_speed;
       p.travel(path.points.front(), path.travel_leaves_part);
-      for (std::size_t i = 1; i < path.points.size(); ++i) p.extrude_to(path.points[i], epm, speed);
-      if (path.closed) p.extrude_to(path.points.front(), epm, speed);
+      // The bridge fan from the first bridge path's start (after the travel, as PrusaSlicer).
+      if (bridge && !bridging) p.fan_line(+1);
+      bridging = bridge;
+      for (std::size_t i = 1; i < path.points.size(); ++i) p.extrude_to(path.points[i], epm, speed, !bridge);
+      if (path.closed) p.extrude_to(path.points.front(), epm, speed, !bridge);
     }
+    if (bridging) p.fan_line(-1);
     if (object >= 0) close_object(p, g, object);
   }
   bounds.push_back(p.lines().size());
@@ -403,10 +432,15 @@ std::string progress_line(double done, double total) {
   return "M73 P" + std::to_string(std::clamp(percent, 0, 100)) + " R" + std::to_string(minutes);
 }
 
-// Writes the lines: moves with their feed rates (F only where it changes), E absolute or
-// relative, progress from the times.
+// M106 S<0-255> ; <what> <percent> %, or M107 for off.
+std::string fan_command(int percent, const char* what) {
+  return percent > 0 ? "M106 S" + std::to_string(std::lround(255.0 * percent / 100.0)) + " ; " + what + " " +
+                           std::to_string(percent) + " %"
+                     : std::string("M107 ; ") + what + " off";
+}
+
 // Each layer's fan command (io/gcode_fan.hpp) from its time after the slow-down, where the
-// speed changes: M106 S<0-255>, or M107 for off.
+// speed changes; around each run of bridges the bridge fan and back, where it is faster.
 void set_fan_lines(std::vector<Line>& lines, const std::vector<std::size_t>& bounds, const std::vector<double>& times,
                    const GcodeSettings& g) {
   int current = 0;  // off from the header on
@@ -414,18 +448,21 @@ void set_fan_lines(std::vector<Line>& lines, const std::vector<std::size_t>& bou
     double layer_time = 0.0;
     for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i) layer_time += times[i];
     const int speed = layer_fan_speed(g.fan, g.cooling, k, layer_time);
-    if (speed == current) continue;
+    const int bridge = bridge_fan_speed(g.fan, k, speed);
+    bool layer_line = speed != current;  // the layer's own fan line still to fill
     current = speed;
-    for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i)
-      if (lines[i].fan) {
-        lines[i].text = speed > 0 ? "M106 S" + std::to_string(std::lround(255.0 * speed / 100.0)) + " ; fan " +
-                                        std::to_string(speed) + " %"
-                                  : "M107 ; fan off";
-        break;
-      }
+    for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i) {
+      Line& l = lines[i];
+      if (!l.fan) continue;
+      if (l.bridge_fan == 0 && layer_line) l.text = fan_command(speed, "fan"), layer_line = false;
+      if (l.bridge_fan != 0 && bridge != speed)
+        l.text = l.bridge_fan > 0 ? fan_command(bridge, "bridge fan") : fan_command(speed, "fan");
+    }
   }
 }
 
+// Writes the lines: moves with their feed rates (F only where it changes), E absolute or
+// relative, progress from the times.
 void write_lines(std::ostream& out, const std::vector<Line>& lines, const std::vector<double>& times, double total,
                  const GcodeSettings& g) {
   double done = 0.0, e = 0.0, f = -1.0;

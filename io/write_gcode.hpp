@@ -36,6 +36,9 @@ struct GcodeSettings {
   double retract_before_travel = 2.0;                  // mm: shorter travels do not retract
   double travel_speed = 130.0, perimeter_speed = 45.0, external_perimeter_speed = 25.0;
   double infill_speed = 80.0, solid_infill_speed = 20.0, top_solid_infill_speed = 15.0;
+  // mm/s, bridge infill (PrusaSlicer's bridge_speed); never slowed by the cooling (as in
+  // PrusaSlicer, whose cooling adjusts only the other extrusions).
+  double bridge_speed = 60.0;
   double first_layer_speed = 30.0;  // mm/s, every extrusion of layer 1 whatever its role (PrusaSlicer's)
   // > 0: layer 1's extrusions run at this fraction of their role's speed instead
   // (PrusaSlicer's first_layer_speed as a percentage, "it will scale the default speeds").
@@ -92,6 +95,11 @@ std::vector<std::pair<std::string, std::string>> layer_template_values(
 // E per mm of path: the rounded-rectangle bead of PrusaSlicer, A = h (w − h (1 − π/4)),
 // times the multiplier over the filament's cross-section.
 double extrusion_per_mm(double width, double height, double filament_diameter, double multiplier);
+
+// E per mm of a path on a layer `height` thick: its bead (the rounded rectangle, or a round
+// thread of diameter `width`: A = π w² / 4, PrusaSlicer's thick bridges) times its
+// flow_ratio and the multiplier, over the filament's cross-section.
+double path_extrusion_per_mm(const ExtrusionPath& path, double height, double filament_diameter, double multiplier);
 
 struct GcodeSummary {
   double filament_mm = 0.0;  // net filament pushed (retractions cancel)

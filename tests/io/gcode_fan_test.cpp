@@ -47,3 +47,29 @@ TEST_CASE("the fan ramps up to full_fan_speed_layer from the first layer with fa
   CHECK(layer_fan_speed(f, c, 4, 100) == 100);
   CHECK(layer_fan_speed(f, c, 9, 100) == 100);
 }
+
+TEST_CASE("the bridge fan by PrusaSlicer's rules: from the first fan layer, ramped, only if faster",
+          "[io][gcode][fan]") {
+  // PrusaSlicer's PETG profile: min 30 %, max 50 %, none on the first 3, bridges at 100 %.
+  FanSettings f;
+  f.min_fan_speed = 30;
+  f.max_fan_speed = 50;
+  f.disable_fan_first_layers = 3;
+  f.bridge_fan_speed = 100;
+  CHECK(bridge_fan_speed(f, 2, 0) == 0);  // the first layers: no fan, not even for bridges
+  CHECK(bridge_fan_speed(f, 3, 30) == 100);
+  CHECK(bridge_fan_speed(f, 3, 50) == 100);
+  // Never slower than the layer's fan: a 40 % bridge fan on a 50 % layer stays at 50.
+  f.bridge_fan_speed = 40;
+  CHECK(bridge_fan_speed(f, 3, 30) == 40);
+  CHECK(bridge_fan_speed(f, 3, 50) == 50);
+  // The ramp applies to it as to the layer's: layer 2 of a ramp from 1 to 5 gets 2/4.
+  f.bridge_fan_speed = 100;
+  f.disable_fan_first_layers = 1;
+  f.full_fan_speed_layer = 5;
+  CHECK(bridge_fan_speed(f, 2, 15) == 50);
+  CHECK(bridge_fan_speed(f, 4, 30) == 100);
+  // --fan-speed 0: no fan commands, bridges included.
+  f.enabled = false;
+  CHECK(bridge_fan_speed(f, 10, 0) == 0);
+}

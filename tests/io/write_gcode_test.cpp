@@ -203,3 +203,88 @@ TEST_CASE("absolute E is set again after a start template that switched to relat
   CHECK(m82 != std::string::npos);
   CHECK(m82 < layer);
 }
+
+namespace {
+
+// Two layers: a loop, then (layer 2) the loop, two bridge lines 20 mm long and a solid line.
+std::vector<PrintLayer> loop_and_bridge() {
+  std::vector<PrintLayer> layers = two_squares();
+  ExtrusionPath b;
+  b.role = PathRole::BridgeInfill;
+  b.width = 0.4;
+  b.round_bead = true;
+  b.points = {{90.5, 95}, {109.5, 95}, {109.5, 95.45}, {90.5, 95.45}};
+  layers[1].paths.push_back(b);
+  ExtrusionPath s;
+  s.role = PathRole::SolidInfill;
+  s.points = {{91, 100}, {109, 100}};
+  layers[1].paths.push_back(s);
+  return layers;
+}
+
+// The lines of the G-code from the first one starting with `from` on.
+std::vector<std::string> lines_from(const std::string& g, const std::string& from) {
+  std::vector<std::string> out;
+  std::istringstream in(g);
+  bool on = false;
+  for (std::string line; std::getline(in, line);) {
+    on = on || line.rfind(from, 0) == 0;
+    if (on) out.push_back(line);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("bridges: at bridge_speed, the bridge fan around them, a round thread, never slowed by cooling", "[gcode]") {
+  GcodeSettings g;
+  g.fan.min_fan_speed = g.fan.max_fan_speed = 40;  // the layer's fan at 40 %, bridges at 100 %
+  g.bridge_speed = 50;
+  g.cooling.slowdown_below_layer_time = 1000;  // every layer slowed as far as it goes
+  std::ostringstream out;
+  write_gcode(out, loop_and_bridge(), g);
+  const std::vector<std::string> l = lines_from(out.str(), ";TYPE:Bridge infill");
+  REQUIRE(l.size() > 8);
+  CHECK(l[1] == ";WIDTH:0.4");
+  // The travel to the bridge's start (retracted), then the bridge fan, then the bridge at
+  // 50 mm/s: no extrusion before the fan command.
+  const auto extrudes = [](const std::string& m) {
+    return m.rfind("G1 X", 0) == 0 && m.find(" E") != std::string::npos;
+  };
+  std::size_t i = 2;
+  while (i < l.size() && l[i].rfind("M106", 0) != 0) CHECK_FALSE(extrudes(l[i++]));
+  REQUIRE(i + 4 < l.size());
+  CHECK(l[i] == "M106 S255 ; bridge fan 100 %");
+  for (std::size_t k = 1; k <= 3; ++k) CHECK(extrudes(l[i + k]));
+  CHECK(l[i + 1].find(" F3000") != std::string::npos);  // 50 mm/s, not slowed
+  CHECK(l[i + 2].find(" F") == std::string::npos);      // and kept
+  CHECK(l[i + 3].find(" F") == std::string::npos);
+  // Right after the bridge's last line: the layer's fan again (40 % = S102).
+  CHECK(l[i + 4] == "M106 S102 ; fan 40 %");
+  // A round thread of 0.4 mm: E per mm = 0.4² / 1.75² (the π / 4 cancels); the layer's E
+  // restarts at 0 and the 80 mm loop comes first.
+  const double epm = 0.4 * 0.4 / (1.75 * 1.75);
+  const auto e_of = [](const std::string& m) { return std::stod(m.substr(m.find(" E") + 2)); };
+  CHECK(e_of(l[i + 1]) == Approx(80 * 0.033849 + 19.0 * epm).margin(2e-5));
+  CHECK(e_of(l[i + 2]) - e_of(l[i + 1]) == Approx(0.45 * epm).margin(2e-5));
+  CHECK(e_of(l[i + 3]) - e_of(l[i + 2]) == Approx(19.0 * epm).margin(2e-5));
+  // The solid line after it was slowed by the cooling (to the 10 mm/s minimum).
+  const std::vector<std::string> solid = lines_from(out.str(), ";TYPE:Solid infill");
+  bool slowed = false;
+  for (const std::string& m : solid)
+    if (m.rfind("G1 X", 0) == 0 && m.find(" E") != std::string::npos) slowed = m.find(" F600") != std::string::npos;
+  CHECK(slowed);
+}
+
+TEST_CASE("bridges: no bridge fan command where the layer's fan is as fast", "[gcode]") {
+  GcodeSettings g;  // always on at 100 %, bridges at 100 %
+  std::ostringstream out;
+  write_gcode(out, loop_and_bridge(), g);
+  CHECK(out.str().find("bridge fan") == std::string::npos);
+  // --fan-speed 0: no fan commands at all.
+  g.fan.enabled = false;
+  g.fan.min_fan_speed = g.fan.max_fan_speed = 0;
+  std::ostringstream none;
+  write_gcode(none, loop_and_bridge(), g);
+  CHECK(none.str().find("M106") == std::string::npos);
+}
