@@ -14,6 +14,8 @@ namespace {
 constexpr double kBridgeExtraSpacing = 0.05;
 // PrusaSlicer's opening of the bottom surfaces: a tenth of the extrusion width.
 constexpr double kOverAirOpening = 0.1;
+// The narrowest part of an external bridge inside the infill area, in extrusion widths.
+constexpr double kMinBridgeWidth = 1.0;
 // PrusaSlicer's bridge_over_infill: spans narrower than twice three bridge widths are not bridged.
 constexpr double kInternalBridgeOpening = 3.0;
 // Bridge lines are joined where the connector is shorter than this many spacings (as the
@@ -43,8 +45,11 @@ ExPolygons over_air(const ExPolygons& region, const ExPolygons& below, double ex
 }
 
 std::vector<ExternalBridge> external_bridges(const ExPolygons& fill, const ExPolygons& air, double extrusion_width) {
-  // Opened again once inside the infill area: a sliver along its edge is no bridge.
-  const ExPolygons seed = opening(intersection(fill, air), kOverAirOpening * extrusion_width);
+  // Opened again once inside the infill area, by half a width: a strip narrower than one
+  // bead there rests on the perimeters beside it (a departure from PrusaSlicer, for
+  // sampled parts: their contours' wobble and rounded edges leave such strips at the rim,
+  // which the anchor margin would grow into 3 mm bands of bridge infill).
+  const ExPolygons seed = opening(intersection(fill, air), kMinBridgeWidth * extrusion_width / 2.0);
   std::vector<ExPolygons> grown;
   for (const ExPolygon& piece : seed)
     grown.push_back(intersection(offset(ExPolygons{piece}, kBridgeAnchorMargin, JoinType::Miter), fill));

@@ -5,8 +5,9 @@
 // supported area around it.
 // - External bridge: the part of a layer (above the first) over air, R_k − R_{k−1}, opened
 //   by a tenth of the extrusion width (slivers of the contours' wobble dropped), inside the
-//   island's infill area, grown by 3 mm (PrusaSlicer's EXTERNAL_INFILL_MARGIN) within that
-//   infill area so that its lines reach onto the layer below: the anchors.
+//   island's infill area and at least one extrusion width wide there (mlslice's: see
+//   bridges.cpp), grown by 3 mm (PrusaSlicer's EXTERNAL_INFILL_MARGIN) within that infill
+//   area so that its lines reach onto the layer below: the anchors.
 // - Internal bridge: solid infill over sparse infill (or an empty interior) on every layer
 //   the bridge's thickness spans below, opened by three bridge widths (parts narrower than
 //   six widths stay solid infill); not when the sparse infill is 100 %.
@@ -42,8 +43,8 @@ constexpr double kBridgeAnchorMargin = 3.0;
 ExPolygons over_air(const ExPolygons& region, const ExPolygons& below, double extrusion_width);
 
 // An island's external bridges: `air` (over_air of its layer) within the island's infill
-// area `fill`, each piece grown by kBridgeAnchorMargin and clipped to `fill`; pieces whose
-// grown areas overlap are one bridge (one direction), as PrusaSlicer groups them.
+// area `fill` where at least one extrusion width wide, each piece grown by kBridgeAnchorMargin and clipped to `fill`;
+// pieces whose grown areas overlap are one bridge (one direction), as PrusaSlicer groups them.
 struct ExternalBridge {
   ExPolygons area;      // to fill with bridge lines: over air and its anchors
   ExPolygons over_air;  // the ungrown part over air (what the direction is detected on)
