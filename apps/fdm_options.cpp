@@ -76,6 +76,15 @@ po::options_description fdm_options_description(FdmOptions& o) {
                                                  "mm/s, or a percentage of --solid-infill-speed")(
       "first-layer-speed", po::value(&o.first_layer_speed)->default_value("30"),
       "mm/s for every first-layer extrusion, or a percentage of each feature's speed")(
+      "bridge-speed", po::value(&g.bridge_speed)->default_value(60.0), "mm/s, bridge infill (never slowed by cooling)")(
+      "bridge-flow-ratio", po::value(&t.bridges.flow_ratio)->default_value(1.0),
+      "flow factor of bridges (more than 0, at most 2)")(
+      "bridge-fan-speed", po::value(&g.fan.bridge_fan_speed)->default_value(100.0),
+      "percent: the fan while printing bridges, where faster than the layer's")(
+      "bridge-angle", po::value(&t.bridges.angle_deg)->default_value(0.0),
+      "degrees: the direction of every bridge's lines (0: the best anchored, found per bridge; 180 for 0°)")(
+      "thick-bridges", po::value(&t.bridges.thick)->default_value(true)->implicit_value(true),
+      "bridges as round threads of the nozzle's diameter (PrusaSlicer's; 0: flat beads of the extrusion width)")(
       "gcode-flavor", po::value(&o.gcode_flavor)->default_value("marlin"), "marlin, reprap or klipper")(
       "use-relative-e-distances", po::bool_switch(&g.relative_e), "M83 relative E")(
       "start-gcode", po::value(&o.start_gcode_file), "start template file ({temperature} ...)")(
@@ -140,6 +149,20 @@ void resolve_speeds(FdmOptions& o) {
   g.first_layer_speed = percent ? g.first_layer_speed : speed_or_percent("first-layer-speed", o.first_layer_speed, 1.0);
 }
 
+// The bridges' settings (PrusaSlicer's ranges): a positive speed, a flow ratio in (0, 2], an
+// angle of 0 (automatic) or more degrees; their threads follow the nozzle.
+void resolve_bridges(FdmOptions& o) {
+  BridgeSettings& b = o.toolpath.bridges;
+  if (!(o.gcode.bridge_speed > 0))
+    throw InputError("--bridge-speed: expected a positive speed in mm/s, got " + shortest(o.gcode.bridge_speed));
+  if (!(b.flow_ratio > 0 && b.flow_ratio <= 2))
+    throw InputError("--bridge-flow-ratio: expected more than 0 and at most 2, got " + shortest(b.flow_ratio));
+  if (!(b.angle_deg >= 0 && std::isfinite(b.angle_deg)))
+    throw InputError("--bridge-angle: expected 0 (automatic) or a direction of more than 0 degrees, got " +
+                     shortest(b.angle_deg));
+  b.nozzle_diameter = o.gcode.nozzle_diameter;
+}
+
 // The fan's settings: --min-fan-speed and --max-fan-speed default to --fan-speed, which
 // at 0 turns the fan commands off; each percentage 0-100, the layer counts 0 or more.
 void resolve_fan(FdmOptions& o) {
@@ -150,6 +173,7 @@ void resolve_fan(FdmOptions& o) {
     return v;
   };
   percent("fan-speed", o.fan_speed);
+  percent("bridge-fan-speed", f.bridge_fan_speed);
   f.enabled = o.fan_speed > 0;
   f.min_fan_speed = percent("min-fan-speed", std::isnan(o.min_fan_speed) ? o.fan_speed : o.min_fan_speed);
   f.max_fan_speed = percent("max-fan-speed", std::isnan(o.max_fan_speed) ? o.fan_speed : o.max_fan_speed);
@@ -234,6 +258,7 @@ void finish_fdm_options(FdmOptions& o, double layer_height) {
   require_positive("filament-diameter", g.filament_diameter);
   require_positive("extrusion-multiplier", g.extrusion_multiplier);
   resolve_speeds(o);
+  resolve_bridges(o);
   for (double s : {g.travel_speed, g.perimeter_speed, g.external_perimeter_speed, g.infill_speed, g.solid_infill_speed,
                    g.top_solid_infill_speed, g.first_layer_speed, g.retract_speed})
     if (!(s > 0)) throw InputError("speeds must be positive (mm/s), got " + std::to_string(s));

@@ -364,7 +364,7 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
   const std::string head =
-      "warning: 157 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+      "warning: 152 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
       "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
   const std::string g = slurp(d.file("b.gcode"));
@@ -560,4 +560,128 @@ TEST_CASE("a profile's fan settings: no fan on its first layers, then min, more 
   // Bad values are one line.
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("x.gcode"), "--max-fan-speed", "150"});
   CHECK(r.err == "error: --max-fan-speed: 150.000000, expected 0 to 100 (percent)\n");
+}
+
+namespace {
+
+// One extruding or travelling G1 move of a G-code, with the layer's z and the path type.
+struct Move {
+  double z = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0, feed = 0;
+  bool extrudes = false;
+  std::string type;
+};
+
+std::vector<Move> xy_moves(const std::string& gcode) {
+  std::vector<Move> out;
+  std::istringstream in(gcode);
+  double z = 0, x = 0, y = 0, f = 0;
+  std::string type;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(";Z:", 0) == 0) z = std::stod(line.substr(3));
+    if (line.rfind(";TYPE:", 0) == 0) type = line.substr(6);
+    if (line.rfind("G1 ", 0) != 0) continue;
+    Move m{z, x, y, x, y, f, false, type};
+    std::istringstream words(line.substr(3));
+    for (std::string w; words >> w && w[0] != ';';) {
+      if (w[0] == 'X') m.x1 = std::stod(w.substr(1));
+      if (w[0] == 'Y') m.y1 = std::stod(w.substr(1));
+      if (w[0] == 'F') f = m.feed = std::stod(w.substr(1));
+      if (w[0] == 'E') m.extrudes = true;
+    }
+    if (m.x1 != x || m.y1 != y) out.push_back(m);
+    x = m.x1, y = m.y1;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("an arch sliced to G-code: bridge lines across its gap at bridge_speed, the bridge fan around them",
+          "[cli][gcode][bridge]") {
+  TempDir d;
+  const auto p = run_program(MLSLICE_CORPUS_TOOL, {"prepare", MLSLICE_TESTS_DIR "/data/bridge/arch.stl", d.file("arch"),
+                                                   "--points", "8000", "--seed", "1"});
+  REQUIRE(p.status == 0);
+  // Scaled to a 150 mm diagonal: 122 x 81 x 32 mm, the gap 40.6 mm wide in x, its ceiling
+  // at 20.3 mm. The layers' fan at 35 %, bridges at 100 % and 40 mm/s.
+  const auto r = run_mlslice({"slice", d.file("arch.ply"), "-o", d.file("a.gcode"), "--layer-height", "0.3",
+                              "--first-layer-height", "0.3", "--min-fan-speed", "35", "--max-fan-speed", "35",
+                              "--bridge-speed", "40"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const std::string g = slurp(d.file("a.gcode"));
+  CHECK(g.find("; bridge-speed = 40\n") != std::string::npos);
+  // Over the gap (x 79.6 to 120.3 on the bed, narrower where the sampled ceiling's corners
+  // round it): lines across it, within 5° of x, on the layers that close it; every bridge
+  // extrusion at 40 mm/s.
+  int across = 0, bridge_moves = 0;
+  for (const Move& m : xy_moves(g)) {
+    if (m.type != "Bridge infill" || !m.extrudes) continue;
+    ++bridge_moves;
+    CHECK(m.feed == 2400);
+    const double off_x = std::abs(std::atan2(m.y1 - m.y0, m.x1 - m.x0)) * 180.0 / 3.14159265358979;
+    const bool spans = std::min(m.x0, m.x1) < 85.0 && std::max(m.x0, m.x1) > 115.0;
+    if (m.z > 19.5 && m.z < 21.5 && spans && std::min(off_x, 180.0 - off_x) < 5.0) ++across;
+  }
+  CHECK(bridge_moves > 100);
+  CHECK(across > 40.0 / 0.45);  // one every 0.45 mm over half of the 81 mm depth, or more
+  // Each run of bridge paths: the bridge fan right after the travel to it (no extrusion
+  // between), the layer's 35 % right after its last line.
+  std::size_t runs = 0;
+  for (std::size_t at = 0; (at = g.find("\nM106 S255 ; bridge fan 100 %\n", at)) != std::string::npos; ++at) {
+    ++runs;
+    const std::size_t type = g.rfind("\n;TYPE:", at);
+    CHECK(g.compare(type, 21, "\n;TYPE:Bridge infill\n") == 0);
+    const std::size_t back = g.find("\nM106 S89 ; fan 35 %\n", at);
+    REQUIRE(back != std::string::npos);
+    for (std::size_t t = g.find("\n;TYPE:", at); t < back; t = g.find("\n;TYPE:", t + 1))
+      CHECK(g.compare(t, 21, "\n;TYPE:Bridge infill\n") == 0);  // nothing but bridges before the fan is back
+  }
+  CHECK(runs >= 10);
+  // The fan back at 35 % after every run, and once at layer 2 (the layers' own fan).
+  std::size_t restored = 0;
+  for (std::size_t at = 0; (at = g.find("\nM106 S89 ; fan 35 %\n", at)) != std::string::npos; ++at) ++restored;
+  CHECK(restored == runs + 1);
+}
+
+TEST_CASE("a profile's bridge settings take effect, bad ones are one-line errors", "[cli][gcode][bridge][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  spit(d.file("p.ini"),
+       "bridge_speed = 25\nbridge_flow_ratio = 0.95\nbridge_fan_speed = 80,80\nbridge_angle = 30\nthick_bridges = 0\n");
+  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", d.file("p.ini")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("bridge") == std::string::npos);  // none of them ignored
+  const std::string g = slurp(d.file("b.gcode"));
+  for (const char* key : {"; bridge-speed = 25\n", "; bridge-flow-ratio = 0.95\n", "; bridge-fan-speed = 80\n",
+                          "; bridge-angle = 30\n", "; thick-bridges = 0\n"})
+    CHECK(g.find(key) != std::string::npos);
+  // The box's first solid layer under its top is bridged over the sparse infill: flat beads
+  // (thin bridges) of the extrusion width at 25 mm/s.
+  const std::size_t bridge = g.find("\n;TYPE:Bridge infill\n;WIDTH:0.45\n");
+  REQUIRE(bridge != std::string::npos);
+  CHECK(g.find(" F1500\n", bridge) < g.find(";TYPE:", bridge + 2));
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--bridge-speed", "0"}, "error: --bridge-speed: expected a positive speed in mm/s, got 0\n"},
+      {{"--bridge-speed", "50%"}, "error: the argument ('50%') for option '--bridge-speed' is invalid\n"},
+      {{"--bridge-flow-ratio", "3"}, "error: --bridge-flow-ratio: expected more than 0 and at most 2, got 3\n"},
+      {{"--bridge-fan-speed", "150"}, "error: --bridge-fan-speed: 150.000000, expected 0 to 100 (percent)\n"},
+      {{"--bridge-angle", "-10"},
+       "error: --bridge-angle: expected 0 (automatic) or a direction of more than 0 degrees, got -10\n"},
+  };
+  for (const auto& [args, error] : cases) {
+    std::vector<std::string> a = {"slice", d.file("b.ply"), "-o", d.file("x.gcode")};
+    a.insert(a.end(), args.begin(), args.end());
+    const auto bad = run_mlslice(a);
+    CAPTURE(args);
+    CHECK(bad.status != 0);
+    CHECK(bad.err == error);
+    CHECK(!std::filesystem::exists(d.file("x.gcode")));
+  }
+  // A percentage in a profile's bridge_speed names the file and line, as PrusaSlicer takes none there.
+  spit(d.file("q.ini"), "bridge_speed = 50%\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("x.gcode"), "--load", d.file("q.ini")});
+  CHECK(r.err ==
+        "error: " + d.file("q.ini") + ":1: bridge_speed = 50%: a percentage is not taken here, expected a number\n");
 }
