@@ -27,6 +27,7 @@ add_library(mlslice_core
   rasterize.cpp
   reeb_graph.cpp
   saddle_contours.cpp
+  sample_coverage.cpp
   slicer.cpp
   spatial_sort.cpp
   stray_samples.cpp

@@ -8,6 +8,7 @@
 #include "core/bias_correction.hpp"
 #include "core/parallel_for.hpp"
 #include "core/point_in_polygon.hpp"
+#include "core/sample_coverage.hpp"
 #include "core/polygon_crossing.hpp"
 #include "core/saddle_contours.hpp"
 #include "core/signed_area.hpp"
@@ -56,18 +57,6 @@ constexpr double kLoopSeedStep = 0.25;
 // lies within a grid cell (0.75 h) of the zero set, the contour on it.
 constexpr double kLoopMatchFactor = 1.0;
 
-// The sample-coverage check (uncovered_samples): samples within 0.25 h of the plane, on
-// faces more than ~45° from parallel to it (|n·d| < 0.7, as for recovery seeds), must lie
-// within the kernel's reach (3 h) of a contour: a sample farther out weighs on no contour
-// point at all. (1.5 h flagged 5 correct layers of the corpus stairs, where a plane 0.1 mm
-// under a tread cuts the MLS surface's rounding of the nosing, more than 1.5 h from the
-// riser's samples.) Contours are densified to 0.25 h for the test. A layer with
-// kMinUncovered or more such samples is Uncovered.
-constexpr double kCoverSlab = 0.25;  // as kEventBand: a cone tip lost at one layer has about 3 samples in the slab at 100k
-constexpr double kFaceParallel = 0.7;
-constexpr double kCoverRadius = 3.0;
-constexpr double kCoverStep = 0.25;
-constexpr std::size_t kMinUncovered = 3;
 
 // The combinatorial surface, when ζ comes from it (core/morse_analysis.hpp, ZetaSource).
 const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
@@ -261,29 +250,6 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
     << layer.zeta << " here, " << above << " above, " << marched << " marched): the count is the MLS surface's, "
     << "and the part's own may change on the other side of this plane";
   layer.warnings.push_back(w.str());
-}
-
-// Samples the layer's contours leave out: a sample within kCoverSlab h of the plane, on
-// a face that is not nearly parallel to it, lies within kCoverRadius h of a contour unless
-// the MLS surface lost the feature it samples (a fin thinner than the kernel, a cone's tip,
-// a thin wall's cross-section). Neither ζ nor the marching can see such a loss; the samples
-// do. Returns how many, and one of them.
-std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
-                              const std::vector<Contour>& contours, Eigen::Vector3d& where) {
-  std::vector<Eigen::Vector3d> along;  // contour points at most kCoverStep h apart
-  for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along);
-  std::unique_ptr<UniformGridIndex> index;
-  if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
-  std::vector<std::uint32_t> hits;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (!(std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h)) continue;
-    if (!cloud.normals.empty() && std::abs(cloud.normals[i].dot(f.d)) >= kFaceParallel) continue;
-    if (index) index->radius_search(f.onto(cloud.points[i], zs), kCoverRadius * h, hits);
-    if (index && !hits.empty()) continue;
-    if (count++ == 0) where = cloud.points[i];
-  }
-  return count;
 }
 
 // Slices the plane at height zs (the layer's z, or a height moved off a critical one).
@@ -603,6 +569,16 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   for (const CriticalPoint& e : ents) near_critical |= !comb && std::abs(e.height - zs) < kEventBand * h;
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
   const std::size_t lost = near_critical ? 0 : uncovered_samples(surface.cloud(), f, zs, h, contours, where);
+  const std::size_t unsupported =
+      layer.status == LayerStatus::Ok ? unsupported_contours(surface.cloud(), f, zs, h, contours, where) : 0;
+  if (unsupported > 0) {
+    layer.status = LayerStatus::NearEvent;
+    std::ostringstream w;
+    w << "z = " << z << ": " << unsupported << " contour(s) have no sample beside them at this height, one at ("
+      << where.x() << ", " << where.y() << ", " << where.z()
+      << "): the MLS surface reaches past a face there, and the part's own count may be smaller";
+    layer.warnings.push_back(w.str());
+  }
   if (lost >= kMinUncovered && layer.status != LayerStatus::Mismatch) {
     layer.status = LayerStatus::Uncovered;
     std::ostringstream w;

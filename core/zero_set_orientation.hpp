@@ -20,7 +20,7 @@
 
 namespace mlslice {
 
-constexpr std::size_t kOrientationProbes = 16;
+constexpr std::size_t kOrientationProbes = 32;
 // Between the pockets' 79 % and the part's loops' 97 % (measured, above).
 constexpr double kSurfaceLoopFraction = 0.9;
 

@@ -28,6 +28,7 @@ add_executable(mlslice_core_tests
   core/rasterize_test.cpp
   core/reeb_graph_test.cpp
   core/saddle_contours_test.cpp
+  core/sample_coverage_test.cpp
   core/slicer_test.cpp
   core/spatial_sort_test.cpp
   core/surface_fit_test.cpp

@@ -1,0 +1,56 @@
+#include "core/sample_coverage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/uniform_grid_index.hpp"
+
+namespace mlslice {
+
+std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                              const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  std::vector<Eigen::Vector3d> along;  // contour points at most kCoverStep h apart
+  for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along);
+  std::unique_ptr<UniformGridIndex> index;
+  if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
+  std::vector<std::uint32_t> hits;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!(std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h)) continue;
+    if (!cloud.normals.empty() && std::abs(cloud.normals[i].dot(f.d)) >= kFaceParallel) continue;
+    if (index) index->radius_search(f.onto(cloud.points[i], zs), kCoverRadius * h, hits);
+    if (index && !hits.empty()) continue;
+    if (count++ == 0) where = cloud.points[i];
+  }
+  return count;
+}
+
+std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                                 const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  std::vector<Eigen::Vector3d> beside;  // the slab's samples, whatever their faces, on the plane
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h) beside.push_back(f.onto(cloud.points[i], zs));
+  if (beside.empty()) {
+    if (!contours.empty() && !contours.front().points.empty()) where = contours.front().points.front();
+    return contours.size();
+  }
+  const UniformGridIndex index(beside, kCoverRadius * h);
+  std::vector<std::uint32_t> hits;
+  std::size_t count = 0;
+  for (const Contour& c : contours) {
+    if (c.points.empty()) continue;
+    const std::size_t stride = std::max<std::size_t>(1, c.points.size() / kBesideProbes);
+    std::size_t probes = 0, supported = 0;
+    for (std::size_t k = 0; k < c.points.size(); k += stride) {
+      ++probes;
+      index.radius_search(c.points[k], kCoverRadius * h, hits);
+      supported += !hits.empty();
+    }
+    if (static_cast<double>(supported) >= kBesideFraction * static_cast<double>(probes)) continue;
+    if (count++ == 0) where = c.points.front();
+  }
+  return count;
+}
+
+}  // namespace mlslice

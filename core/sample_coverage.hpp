@@ -1,0 +1,55 @@
+#pragma once
+// What the samples say about a layer's contours, which neither ζ(z) nor the marching can
+// see: both come from the MLS surface, and where the surface loses a feature or reaches
+// past one they agree with each other and not with the part.
+//
+// Inputs: the samples (mm, unit normals), the height function f and the plane f = zs
+// (mm), the MLS scale h (mm) and the layer's contours (mm, on the plane). Both tests look
+// at the samples of the coverage slab, within kCoverSlab h of the plane.
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "core/contour_march.hpp"
+#include "core/height_function.hpp"
+#include "core/point_cloud.hpp"
+
+namespace mlslice {
+
+// The slab: as kEventBand (core/slicer.hpp); a cone's tip lost at one layer has about 3
+// samples in it at 100k points.
+constexpr double kCoverSlab = 0.25;
+constexpr double kFaceParallel = 0.7;
+// The kernel's reach (its cutoff, 3 h): a sample farther from every contour point weighs on
+// none of them, and a contour farther from every slab sample is extrapolated from samples
+// off its height. (1.5 h flagged 5 correct layers of the corpus stairs, where a plane 0.1 mm
+// under a tread cuts the MLS surface's rounding of the nosing, more than 1.5 h from the
+// riser's samples.)
+constexpr double kCoverRadius = 3.0;
+constexpr double kCoverStep = 0.25;          // contours densified to this many h for the test
+constexpr std::size_t kMinUncovered = 3;     // uncovered samples that make a layer Uncovered
+constexpr std::size_t kBesideProbes = 16;    // points of a contour asked for samples beside it
+constexpr double kBesideFraction = 0.5;      // ... of which fewer than this fraction: unsupported
+
+// Samples the contours leave out: slab samples on faces more than about 45° from parallel
+// to the plane (|n·d| < kFaceParallel, as for recovery seeds; a face nearly parallel to it
+// can lie in the slab far from where it is cut) farther than kCoverRadius h (along the
+// plane) from every contour, where the MLS surface lost the feature they sample (a fin
+// thinner than the kernel, a cone's tip, a thin wall's cross-section). Returns how many,
+// and one of them in `where`.
+std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                              const std::vector<Contour>& contours, Eigen::Vector3d& where);
+
+// The converse: contours with no slab sample within kCoverRadius h of kBesideFraction of
+// their probes, where the MLS surface reaches past a face (below a small flat face facing
+// down it rounds the face's edge and bulges under it: measured on OpenSCAD's candleStand
+// at 100k points, a contour 2.2 mm across 0.35 mm = 0.32 h under a cup's bottom face,
+// where the mesh has none, certified `ok` because ζ had it too). A contour of the part has
+// the samples of the faces it cuts in the slab beside it, whatever their slope (on the
+// low-poly knob's top, facets 40° from the plane are all there is); that one had none: the
+// face's own samples lie above the slab and its walls above them. A bulge less than
+// kCoverSlab h under a face is not seen. Returns how many, and a point of one in `where`.
+std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                                 const std::vector<Contour>& contours, Eigen::Vector3d& where);
+
+}  // namespace mlslice

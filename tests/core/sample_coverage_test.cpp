@@ -1,0 +1,62 @@
+#include "core/sample_coverage.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support/fixtures.hpp"
+
+using namespace mlslice;
+
+namespace {
+
+Contour circle(const Eigen::Vector3d& centre, double radius, int count = 400) {
+  Contour c;
+  c.status = ContourStatus::Closed;
+  for (int k = 0; k < count; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * k / count;
+    c.points.push_back(centre + radius * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the sphere's equator covers the samples at its height and has samples beside it", "[coverage]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);  // r = 10
+  const HeightFunction f;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  const std::vector<Contour> equator{circle(Eigen::Vector3d::Zero(), 10.0)};
+  CHECK(uncovered_samples(s.cloud, f, 0.0, s.h, equator, where) == 0);
+  CHECK(unsupported_contours(s.cloud, f, 0.0, s.h, equator, where) == 0);
+}
+
+TEST_CASE("a lost contour leaves its samples uncovered", "[coverage]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const HeightFunction f;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  const std::size_t lost = uncovered_samples(s.cloud, f, 0.0, s.h, {}, where);
+  CHECK(lost >= kMinUncovered);
+  CHECK(std::abs(where.z()) < kCoverSlab * s.h);
+  CHECK(std::abs(where.norm() - 10.0) < 1e-6);
+}
+
+TEST_CASE("a contour with no sample at its height is unsupported: off the part, or past a face", "[coverage]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const HeightFunction f;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  // Beside the part, farther than the kernel's reach from it.
+  const std::vector<Contour> beside{circle(Eigen::Vector3d::Zero(), 10.0),
+                                    circle(Eigen::Vector3d(10.0 + 4.0 * s.h + 2.0, 0.0, 0.0), 2.0)};
+  CHECK(unsupported_contours(s.cloud, f, 0.0, s.h, beside, where) == 1);
+  CHECK(where.x() > 10.0 + 4.0 * s.h);
+  // Just over the north pole, where a bulge of the surface would be: the only samples
+  // near that height lie on the cap, nearly parallel to the plane, and none beside it.
+  const double z = 10.0 + 0.3 * s.h;
+  const std::vector<Contour> over{circle(Eigen::Vector3d(0.0, 0.0, z), 1.0)};
+  CHECK(unsupported_contours(s.cloud, f, z, s.h, over, where) == 1);
+  // A contour is supported where half its probes have samples beside it.
+  Contour half = circle(Eigen::Vector3d::Zero(), 10.0);
+  const Contour away = circle(Eigen::Vector3d(40.0, 0.0, 0.0), 2.0);
+  half.points.insert(half.points.end(), away.points.begin(), away.points.end());
+  CHECK(unsupported_contours(s.cloud, f, 0.0, s.h, {half}, where) == 0);
+}
