@@ -6,6 +6,7 @@ with the exact mesh slices, run the Poisson route on the same points, and print 
 
     bench/corpus.sh [--points N] [--variants clean,noise1,noise2,nonormals] [--parts a,b]
                     [--timeout S] [--threads T] [--json OUT.json] [--mlslice "OPTIONS"]
+                    [--bin DIR]   # mlslice and mlslice_corpus from DIR (default build/bin)
 
 Variants: clean (face normals), noise1 / noise2 (Gaussian noise of 0.1 % / 0.2 % of the
 diagonal, face normals of the clean mesh), nonormals (clean, no normals in the file:
@@ -151,7 +152,12 @@ def main():
     ap.add_argument("--no-poisson", action="store_true")
     ap.add_argument("--json", default="")
     ap.add_argument("--mlslice", default="", help="options added to every mlslice analyze and slice, e.g. '--normal-fit pca'")
+    ap.add_argument("--bin", default="", help="where mlslice and mlslice_corpus are (default build/bin): a copy of them "
+                    "keeps a long run unchanged while the build moves on")
     args = ap.parse_args()
+    global BIN
+    if args.bin:
+        BIN = os.path.abspath(args.bin)
     os.makedirs(OUT, exist_ok=True)
     rows = []
     only = set(filter(None, args.parts.split(",")))
