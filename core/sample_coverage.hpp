@@ -26,10 +26,10 @@ constexpr double kFaceParallel = 0.7;
 // under a tread cuts the MLS surface's rounding of the nosing, more than 1.5 h from the
 // riser's samples.)
 constexpr double kCoverRadius = 3.0;
-constexpr double kCoverStep = 0.25;          // contours densified to this many h for the test
-constexpr std::size_t kMinUncovered = 3;     // uncovered samples that make a layer Uncovered
-constexpr std::size_t kBesideProbes = 16;    // points of a contour asked for samples beside it
-constexpr double kBesideFraction = 0.5;      // ... of which fewer than this fraction: unsupported
+constexpr double kCoverStep = 0.25;        // contours densified to this many h for the test
+constexpr std::size_t kMinUncovered = 3;   // uncovered samples that make a layer Uncovered
+constexpr std::size_t kBesideProbes = 16;  // points of a contour asked for samples beside it
+constexpr double kBesideFraction = 0.5;    // ... of which fewer than this fraction: unsupported
 
 // Samples the contours leave out: slab samples on faces more than about 45° from parallel
 // to the plane (|n·d| < kFaceParallel, as for recovery seeds; a face nearly parallel to it

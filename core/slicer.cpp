@@ -8,9 +8,9 @@
 #include "core/bias_correction.hpp"
 #include "core/parallel_for.hpp"
 #include "core/point_in_polygon.hpp"
-#include "core/sample_coverage.hpp"
 #include "core/polygon_crossing.hpp"
 #include "core/saddle_contours.hpp"
+#include "core/sample_coverage.hpp"
 #include "core/signed_area.hpp"
 #include "core/uniform_grid_index.hpp"
 #include "core/zero_set_orientation.hpp"
@@ -56,7 +56,6 @@ constexpr double kLoopSeedStep = 0.25;
 // A marched contour and a loop are the same where they come within this many h: the loop
 // lies within a grid cell (0.75 h) of the zero set, the contour on it.
 constexpr double kLoopMatchFactor = 1.0;
-
 
 // The combinatorial surface, when ζ comes from it (core/morse_analysis.hpp, ZetaSource).
 const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
