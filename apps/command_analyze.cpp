@@ -113,6 +113,7 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
     j.field("boundary_edges", c.topology.boundary_edges);
     j.field("nonmanifold_edges", c.topology.nonmanifold_edges);
     j.field("far_area_mm2", c.topology.far_area);
+    j.field("pocket_area_mm2", a.pocket_area);
     if (c.topology.boundary_edges > 0) {
       j.key("boundary_at").begin_array();
       for (int q = 0; q < 3; ++q) j.value(c.topology.boundary_at(q));

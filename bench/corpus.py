@@ -158,6 +158,9 @@ def main():
     global BIN
     if args.bin:
         BIN = os.path.abspath(args.bin)
+    for tool in ("mlslice", "mlslice_corpus"):
+        if not os.access(os.path.join(BIN, tool), os.X_OK):
+            sys.exit(f"error: {os.path.join(BIN, tool)} is missing: build it (bench/corpus.sh does) or give --bin DIR")
     os.makedirs(OUT, exist_ok=True)
     rows = []
     only = set(filter(None, args.parts.split(",")))

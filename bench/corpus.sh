@@ -8,6 +8,9 @@ cd "$(dirname "$0")/.."
 if ! command -v openscad >/dev/null; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq openscad >/dev/null
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMLSLICE_BUILD_BENCH=ON >/dev/null
-cmake --build build -j"$(nproc)" --target mlslice mlslice_corpus >/dev/null
+# With --bin DIR the binaries are taken from DIR as they are, and build/ is left alone.
+if [[ " $* " != *" --bin "* ]]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMLSLICE_BUILD_BENCH=ON >/dev/null
+  cmake --build build -j"$(nproc)" --target mlslice mlslice_corpus >/dev/null
+fi
 exec python3 bench/corpus.py "$@"

@@ -6,6 +6,7 @@
 
 #include "core/noise_estimate.hpp"
 #include "core/sample_parts.hpp"
+#include "core/zero_set_orientation.hpp"
 
 namespace mlslice {
 
@@ -138,6 +139,16 @@ void settle_topology(MorseAnalysis& a) {
       a.genus = t.genus;
     }
     a.failures.insert(a.failures.end(), own.begin(), own.end());
+    // After the choice of ζ's source: pockets make the genus wrong, not the layers' loops,
+    // which are tested one by one (core/slicer.cpp, level_loops).
+    const double pocket_limit = kMaxPocketArea * c->surface.h * c->surface.h;
+    if (a.pocket_area > pocket_limit) {
+      std::ostringstream s;
+      s << "the combinatorial surface has " << a.pocket_area << " mm² that is no part of the MLS surface (pockets "
+        << "of g inside walls thinner than the kernel, more than " << pocket_limit << " mm²), around ("
+        << a.pocket_at.x() << ", " << a.pocket_at.y() << ", " << a.pocket_at.z() << "): its genus counts their handles";
+      a.failures.push_back(s.str());
+    }
   } else if (c) {
     std::ostringstream s;
     if (c->surface.status == CombinatorialStatus::TooLarge)
@@ -193,6 +204,12 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
   cmb.threads = o.threads;
   a.combinatorial = analyse_combinatorial(surface, o.f, cmb);
   a.timing.emplace_back("combinatorial", clock.lap());
+  if (a.combinatorial) {
+    const PocketArea pockets = pocket_area(surface, *a.combinatorial, o.threads);
+    a.pocket_area = pockets.area;
+    a.pocket_at = pockets.at;
+    a.timing.emplace_back("pockets", clock.lap());
+  }
   CandidateOptions co = o.candidates;
   co.threads = o.threads;
   const std::vector<RefinedPoint> refined = find_critical_candidates(surface, o.f, co, a.candidates);

@@ -49,6 +49,10 @@ struct MorseAnalysis {
   std::vector<std::pair<std::string, double>> timing;  // seconds per stage
   // The combinatorial surface: genus, components and ζ(z) by construction.
   std::shared_ptr<const CombinatorialAnalysis> combinatorial;
+  // Its area (mm²) that is no part of the MLS surface (core/zero_set_orientation.hpp,
+  // pocket_area), and a point of it.
+  double pocket_area = 0.0;
+  Eigen::Vector3d pocket_at = Eigen::Vector3d::Zero();
   ZetaSource zeta_source = ZetaSource::CriticalPoints;
 };
 
@@ -70,6 +74,14 @@ constexpr double kMaxNoiseWander = 0.1;
 // its blade's edge to the samples' box (genus 36 for 0 without this check), and 50 h² on
 // Debian's LetterBlock (genus 4 for 0 with every other check holding).
 constexpr double kMaxFarArea = 2.0;
+// The most pocket area (in h²) the combinatorial surface may have: pockets of g inside
+// walls thinner than the kernel, energy maxima along n, whose tubes the surface's genus
+// counts as handles. Measured at 100k points, clean: at most 15.3 h² on the parts whose
+// genus is the mesh's (candleStand 15.3, example002 9.9, text 7.6, boss_plate 6.8, the
+// others below 3); 31.6 h² on Debian's example001 (genus 10 for 5), 81 h² on sign (6 for
+// 0) and 86 h² on example016 (12 for 16), the first two with every other check holding.
+// The threshold sits between, a factor 1.5 from each side.
+constexpr double kMaxPocketArea = 20.0;
 constexpr std::size_t kNoiseDensityProbes = 200;
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& options);

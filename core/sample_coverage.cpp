@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/spread_indices.hpp"
 #include "core/uniform_grid_index.hpp"
 
 namespace mlslice {
@@ -31,23 +32,19 @@ std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& 
   std::vector<Eigen::Vector3d> beside;  // the slab's samples, whatever their faces, on the plane
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h) beside.push_back(f.onto(cloud.points[i], zs));
-  if (beside.empty()) {
-    if (!contours.empty() && !contours.front().points.empty()) where = contours.front().points.front();
-    return contours.size();
-  }
-  const UniformGridIndex index(beside, kCoverRadius * h);
+  std::unique_ptr<UniformGridIndex> index;
+  if (!beside.empty()) index = std::make_unique<UniformGridIndex>(beside, kCoverRadius * h);
   std::vector<std::uint32_t> hits;
   std::size_t count = 0;
   for (const Contour& c : contours) {
     if (c.points.empty()) continue;
-    const std::size_t stride = std::max<std::size_t>(1, c.points.size() / kBesideProbes);
-    std::size_t probes = 0, supported = 0;
-    for (std::size_t k = 0; k < c.points.size(); k += stride) {
-      ++probes;
-      index.radius_search(c.points[k], kCoverRadius * h, hits);
-      supported += !hits.empty();
+    const std::vector<std::size_t> probes = spread_indices(c.points.size(), kBesideProbes);
+    std::size_t supported = 0;
+    for (const std::size_t k : probes) {
+      if (index) index->radius_search(c.points[k], kCoverRadius * h, hits);
+      supported += index && !hits.empty();
     }
-    if (static_cast<double>(supported) >= kBesideFraction * static_cast<double>(probes)) continue;
+    if (static_cast<double>(supported) >= kBesideFraction * static_cast<double>(probes.size())) continue;
     if (count++ == 0) where = c.points.front();
   }
   return count;

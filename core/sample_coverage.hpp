@@ -16,10 +16,10 @@
 
 namespace mlslice {
 
-// The slab: as kEventBand (core/slicer.hpp); a cone's tip lost at one layer has about 3
-// samples in it at 100k points.
+// The slab, in h: as kEventBand (core/slicer.hpp, the same band about the plane); a cone's
+// tip lost at one layer has about 3 samples in it at 100k points.
 constexpr double kCoverSlab = 0.25;
-constexpr double kFaceParallel = 0.7;
+constexpr double kFaceParallel = kSeedFaceParallel;  // core/contour_march.hpp
 // The kernel's reach (its cutoff, 3 h): a sample farther from every contour point weighs on
 // none of them, and a contour farther from every slab sample is extrapolated from samples
 // off its height. (1.5 h flagged 5 correct layers of the corpus stairs, where a plane 0.1 mm
@@ -28,7 +28,7 @@ constexpr double kFaceParallel = 0.7;
 constexpr double kCoverRadius = 3.0;
 constexpr double kCoverStep = 0.25;        // contours densified to this many h for the test
 constexpr std::size_t kMinUncovered = 3;   // uncovered samples that make a layer Uncovered
-constexpr std::size_t kBesideProbes = 16;  // points of a contour asked for samples beside it
+constexpr std::size_t kBesideProbes = 16;  // points of a contour asked for samples beside it (all if fewer)
 constexpr double kBesideFraction = 0.5;    // ... of which fewer than this fraction: unsupported
 
 // Samples the contours leave out: slab samples on faces more than about 45° from parallel

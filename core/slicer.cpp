@@ -251,6 +251,37 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
   layer.warnings.push_back(w.str());
 }
 
+// A layer whose count agrees (Ok) with a contour no sample supports is NearEvent
+// (core/sample_coverage.hpp, unsupported_contours).
+void note_unsupported(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                      const std::vector<Contour>& contours, Layer& layer) {
+  if (layer.status != LayerStatus::Ok) return;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  const std::size_t unsupported = unsupported_contours(cloud, f, zs, h, contours, where);
+  if (unsupported == 0) return;
+  layer.status = LayerStatus::NearEvent;
+  std::ostringstream w;
+  w << "z = " << layer.z << ": " << unsupported << " contour(s) have no sample beside them at this height, one at ("
+    << where.x() << ", " << where.y() << ", " << where.z()
+    << "): the MLS surface reaches past a face there, and the part's own count may be smaller";
+  layer.warnings.push_back(w.str());
+}
+
+// A layer (but a Mismatch) whose contours leave kMinUncovered samples or more out is
+// Uncovered (core/sample_coverage.hpp, uncovered_samples).
+void note_uncovered(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                    const std::vector<Contour>& contours, Layer& layer) {
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  const std::size_t lost = uncovered_samples(cloud, f, zs, h, contours, where);
+  if (lost < kMinUncovered || layer.status == LayerStatus::Mismatch) return;
+  layer.status = LayerStatus::Uncovered;
+  std::ostringstream w;
+  w << "z = " << layer.z << ": " << lost << " sample(s) near the plane lie farther than " << kCoverRadius * h
+    << " mm from every contour, one at (" << where.x() << ", " << where.y() << ", " << where.z()
+    << "): the MLS surface lost a feature there (thinner than its h = " << h << " mm?)";
+  layer.warnings.push_back(w.str());
+}
+
 // Slices the plane at height zs (the layer's z, or a height moved off a critical one).
 // `on_plane`: the non-degenerate saddles the plane passes through (paper Figure 5).
 Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
@@ -566,26 +597,8 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // 30 samples 3 h off the contour 2e-3 h under a trefoil saddle); there it is not run.
   bool near_critical = layer.status == LayerStatus::NearEvent;
   for (const CriticalPoint& e : ents) near_critical |= !comb && std::abs(e.height - zs) < kEventBand * h;
-  Eigen::Vector3d where = Eigen::Vector3d::Zero();
-  const std::size_t lost = near_critical ? 0 : uncovered_samples(surface.cloud(), f, zs, h, contours, where);
-  const std::size_t unsupported =
-      layer.status == LayerStatus::Ok ? unsupported_contours(surface.cloud(), f, zs, h, contours, where) : 0;
-  if (unsupported > 0) {
-    layer.status = LayerStatus::NearEvent;
-    std::ostringstream w;
-    w << "z = " << z << ": " << unsupported << " contour(s) have no sample beside them at this height, one at ("
-      << where.x() << ", " << where.y() << ", " << where.z()
-      << "): the MLS surface reaches past a face there, and the part's own count may be smaller";
-    layer.warnings.push_back(w.str());
-  }
-  if (lost >= kMinUncovered && layer.status != LayerStatus::Mismatch) {
-    layer.status = LayerStatus::Uncovered;
-    std::ostringstream w;
-    w << "z = " << z << ": " << lost << " sample(s) near the plane lie farther than " << kCoverRadius * h
-      << " mm from every contour, one at (" << where.x() << ", " << where.y() << ", " << where.z()
-      << "): the MLS surface lost a feature there (thinner than its h = " << h << " mm?)";
-    layer.warnings.push_back(w.str());
-  }
+  note_unsupported(surface.cloud(), f, zs, h, contours, layer);
+  if (!near_critical) note_uncovered(surface.cloud(), f, zs, h, contours, layer);
   return layer;
 }
 

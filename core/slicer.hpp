@@ -31,8 +31,10 @@ struct SliceContour {
 // counts there (core/slicer.cpp, note_near_event): there the
 // count is the MLS surface's, and the scanned part's event may lie on the other side of
 // the plane, closer than the sampling resolves (measured on the corpus: the stairs'
-// duct closing, the perforated plate's hole rims next to its faces).
-// Uncovered: samples near the plane lie far from every contour (core/slicer.cpp,
+// duct closing, the perforated plate's hole rims next to its faces); also when a layer
+// whose count agrees has a contour with no sample beside it at its height
+// (core/sample_coverage.hpp, unsupported_contours: the MLS surface reaches past a face).
+// Uncovered: samples near the plane lie far from every contour (core/sample_coverage.hpp,
 // uncovered_samples): the MLS surface lost the feature they sample, whatever the count.
 enum class LayerStatus { Ok, Recovered, Mismatch, Unverified, NearEvent, Uncovered };
 

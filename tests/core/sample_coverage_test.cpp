@@ -49,14 +49,23 @@ TEST_CASE("a contour with no sample at its height is unsupported: off the part, 
                                     circle(Eigen::Vector3d(10.0 + 4.0 * s.h + 2.0, 0.0, 0.0), 2.0)};
   CHECK(unsupported_contours(s.cloud, f, 0.0, s.h, beside, where) == 1);
   CHECK(where.x() > 10.0 + 4.0 * s.h);
-  // Just over the north pole, where a bulge of the surface would be: the only samples
-  // near that height lie on the cap, nearly parallel to the plane, and none beside it.
+  // Just over the north pole, where a bulge of the surface would be: no sample at all
+  // lies within the slab there.
   const double z = 10.0 + 0.3 * s.h;
   const std::vector<Contour> over{circle(Eigen::Vector3d(0.0, 0.0, z), 1.0)};
   CHECK(unsupported_contours(s.cloud, f, z, s.h, over, where) == 1);
-  // A contour is supported where half its probes have samples beside it.
+  // Just under it the cap's samples, nearly parallel to the plane, support the small
+  // circle there, whatever their slope (uncovered_samples leaves such samples out).
+  const double z_cap = 10.0 - 0.1 * s.h;
+  const std::vector<Contour> cap{circle(Eigen::Vector3d(0.0, 0.0, z_cap), std::sqrt(100.0 - z_cap * z_cap))};
+  CHECK(unsupported_contours(s.cloud, f, z_cap, s.h, cap, where) == 0);
+  // A contour is supported where half its probes have samples beside it, not fewer.
   Contour half = circle(Eigen::Vector3d::Zero(), 10.0);
   const Contour away = circle(Eigen::Vector3d(40.0, 0.0, 0.0), 2.0);
   half.points.insert(half.points.end(), away.points.begin(), away.points.end());
   CHECK(unsupported_contours(s.cloud, f, 0.0, s.h, {half}, where) == 0);
+  Contour less = circle(Eigen::Vector3d::Zero(), 10.0);
+  const Contour farther = circle(Eigen::Vector3d(40.0, 0.0, 0.0), 2.0, 700);  // 6 of the 16 probes on the equator
+  less.points.insert(less.points.end(), farther.points.begin(), farther.points.end());
+  CHECK(unsupported_contours(s.cloud, f, 0.0, s.h, {less}, where) == 1);
 }

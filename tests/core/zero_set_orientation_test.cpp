@@ -1,5 +1,6 @@
 #include "core/zero_set_orientation.hpp"
 
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -65,4 +66,35 @@ TEST_CASE("a loop where the MLS does not evaluate is no surface loop", "[orienta
   for (int k = 0; k < 40; ++k) far.emplace_back(100.0 + k, 0.0, 0.0);
   CHECK(energy_minimum_fraction(*s.surface, far) == 0.0);
   CHECK(energy_minimum_fraction(*s.surface, {}) == 0.0);
+}
+
+TEST_CASE("the sphere's combinatorial surface has no pocket area", "[orientation]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const auto c = analyse_combinatorial(*s.surface, HeightFunction{}, CombinatorialOptions{});
+  REQUIRE(c);
+  REQUIRE(c->topology.counted == 1);
+  CHECK(pocket_area(*s.surface, *c).area == 0.0);
+}
+
+TEST_CASE("pocket area is the area of triangles whose vertices are all energy maxima", "[orientation]") {
+  // The sphere's combinatorial mesh (r ≈ 10) asked of a surface whose samples lie 1.2 h
+  // further out along their normals: the mesh is then 1.2 h inside that surface, where
+  // g's profile 2d(1 − d²/h²) falls along n (beyond h/√3), so every vertex is an energy
+  // maximum and the whole mesh is pocket.
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const auto c = analyse_combinatorial(*s.surface, HeightFunction{}, CombinatorialOptions{});
+  REQUIRE(c);
+  PointCloud shifted = s.cloud;
+  for (std::size_t i = 0; i < shifted.size(); ++i) shifted.points[i] += 1.2 * s.h * shifted.normals[i];
+  const UniformGridIndex index(shifted.points, 3.0 * s.h);
+  const MlsSurface outer(shifted, index, s.h);
+  const PocketArea p = pocket_area(outer, *c);
+  double total = 0.0;
+  for (const auto& t : c->surface.triangles)
+    total += 0.5 * (c->surface.vertices[t[1]] - c->surface.vertices[t[0]])
+                       .cross(c->surface.vertices[t[2]] - c->surface.vertices[t[0]])
+                       .norm();
+  CAPTURE(p.area, total);
+  CHECK(p.area > 0.9 * total);
+  CHECK(std::abs(p.at.norm() - 10.0) < 0.5 * s.h);
 }
