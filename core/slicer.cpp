@@ -48,6 +48,8 @@ std::string to_string(LayerStatus status) {
   return "unknown";
 }
 
+static_assert(kCoverSlab == kEventBand, "the coverage slab is the near-event band (core/sample_coverage.hpp)");
+
 namespace {
 
 // Dense recovery seeds along a loop: a quarter h apart, finer than the 0.5 h within which
@@ -67,22 +69,42 @@ const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
 // The level-set loops at zs on the combinatorial surface's components that count, less
 // those that are no part of the MLS surface (energy maxima along n: pockets inside walls
 // thinner than the kernel, core/zero_set_orientation.hpp).
-std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs) {
+// `pockets` (if given) collects the loops left out for that.
+std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs,
+                                   std::vector<Eigen::Vector3d>* pockets = nullptr) {
   std::vector<LevelLoop> loops = c.levels->loops(zs);
   loops.erase(std::remove_if(loops.begin(), loops.end(),
                              [&](const LevelLoop& l) {
-                               return c.topology.components[l.component].negligible ||
-                                      !is_surface_loop(surface, l.points);
+                               if (c.topology.components[l.component].negligible) return true;
+                               if (is_surface_loop(surface, l.points)) return false;
+                               if (pockets) pockets->push_back(l.points.front());
+                               return true;
                              }),
               loops.end());
   return loops;
 }
 
-// Marched contours that are no part of the MLS surface (as level_loops) are dropped.
-void drop_artefact_contours(const MlsSurface& surface, std::vector<Contour>& contours) {
+// Marched contours that are no part of the MLS surface (as level_loops) are dropped, and
+// a point of each added to `pockets`.
+void drop_artefact_contours(const MlsSurface& surface, std::vector<Contour>& contours,
+                            std::vector<Eigen::Vector3d>& pockets) {
   contours.erase(std::remove_if(contours.begin(), contours.end(),
-                                [&](const Contour& c) { return !is_surface_loop(surface, c.points); }),
+                                [&](const Contour& c) {
+                                  if (is_surface_loop(surface, c.points)) return false;
+                                  if (!c.points.empty()) pockets.push_back(c.points.front());
+                                  return true;
+                                }),
                  contours.end());
+}
+
+// The report says where loops and contours were left out as pockets.
+void note_pockets(const std::vector<Eigen::Vector3d>& pockets, Layer& layer) {
+  if (pockets.empty()) return;
+  std::ostringstream w;
+  w << "z = " << layer.z << ": " << pockets.size() << " loop(s) or contour(s) left out as no part of the MLS "
+    << "surface (energy maxima along n: a pocket of g inside a wall or gap thinner than the kernel), one near ("
+    << pockets.front().x() << ", " << pockets.front().y() << ", " << pockets.front().z() << ")";
+  layer.warnings.push_back(w.str());
 }
 
 // Seeds along every loop, about a quarter h apart (recovery: a loop whose first point
@@ -304,8 +326,9 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // arc of its Reeb graph crossing zs, right by construction (docs/morse-analysis.md).
   const CombinatorialAnalysis* comb = certifying_surface(analysis);
   std::vector<LevelLoop> loops;
+  std::vector<Eigen::Vector3d> pockets;
   if (comb) {
-    loops = level_loops(*comb, surface, zs);
+    loops = level_loops(*comb, surface, zs, &pockets);
     layer.zeta = static_cast<int>(loops.size());
   }
   SlicePlane plane{f, zs};
@@ -360,7 +383,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     }
   }
   std::vector<Contour> contours = march_from_seeds(surface, plane, seeds, march, layer.open_pieces, through_saddles);
-  if (comb) drop_artefact_contours(surface, contours);
+  if (comb) drop_artefact_contours(surface, contours, pockets);
   // Paper, "When slicing plane contains degenerate region": next to a degenerate entity
   // (between it and the plane where its boundary contours were found, the band where the
   // MLS surface rounds a sharp edge and marching may not close) the entity's boundary is
@@ -417,7 +440,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     w << "z = " << z << ": " << contours.size() << " contour(s) from one seed per loop, ζ = " << layer.zeta;
     int open = 0;
     std::vector<Contour> again = march_from_seeds(surface, plane, dense_loop_seeds(loops, h), march, open, through_saddles);
-    drop_artefact_contours(surface, again);
+    drop_artefact_contours(surface, again, pockets);
     if (static_cast<int>(again.size()) == layer.zeta) {
       layer.status = LayerStatus::Recovered;
       w << "; recovered with seeds all along the loops";
@@ -597,6 +620,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // 30 samples 3 h off the contour 2e-3 h under a trefoil saddle); there it is not run.
   bool near_critical = layer.status == LayerStatus::NearEvent;
   for (const CriticalPoint& e : ents) near_critical |= !comb && std::abs(e.height - zs) < kEventBand * h;
+  note_pockets(pockets, layer);
   note_unsupported(surface.cloud(), f, zs, h, contours, layer);
   if (!near_critical) note_uncovered(surface.cloud(), f, zs, h, contours, layer);
   return layer;

@@ -9,8 +9,10 @@
 // ends are inside the anchors. Candidates: every 5° from 0° to 180°, the direction of every
 // edge of the bridge and the chord of every stretch of the grown bridge's outline that lies
 // on the layer below (which finds the best angle over a C-shaped support), duplicates
-// within 1° dropped. Of the candidates within one spacing (mm of anchored length) of the
-// best, the one whose longest anchored line is shortest wins (the shorter span).
+// within 1° dropped. The most anchored length wins, except that, walking down the
+// candidates by anchored length, one within a spacing (mm of anchored length) of the
+// current choice whose longest anchored line is shorter (the shorter span) replaces it: the
+// window follows the choice, as in PrusaSlicer's BridgeDetector.
 // Lengths in mm, angles in degrees counter-clockwise from +x, in [0, 180).
 #include <optional>
 

@@ -18,9 +18,6 @@ constexpr double kOverAirOpening = 0.1;
 constexpr double kMinBridgeWidth = 1.0;
 // PrusaSlicer's bridge_over_infill: spans narrower than twice three bridge widths are not bridged.
 constexpr double kInternalBridgeOpening = 3.0;
-// Bridge lines are joined where the connector is shorter than this many spacings (as the
-// other infill: infill.cpp).
-constexpr double kConnectorGap = 2.0;
 
 }  // namespace
 

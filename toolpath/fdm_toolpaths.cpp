@@ -191,10 +191,6 @@ std::vector<std::size_t> spanned_layers(const std::vector<FdmLayerInput>& layers
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // The skirt loops around the first layer's convex hull, outermost first, nearest-next.
 std::vector<ExtrusionPath> skirt_paths(const ExPolygons& region, const FdmToolpathSettings& s,
                                        Eigen::Vector2d& position) {

@@ -147,7 +147,8 @@ std::vector<Polyline> rectilinear_fill(const ExPolygons& area, const InfillParam
   const double spacing = p.spacing / density;
   const double angle = p.angle_deg + (p.layer % 2 ? 90.0 : 0.0);
   auto lines = parallel_lines(area, spacing, angle);
-  return p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing, kConnectorSlack * p.spacing) : lines;
+  return p.connect ? connect_lines(std::move(lines), area, kConnectorGap * spacing, kConnectorSlack * p.spacing)
+                   : lines;
 }
 
 // Both directions on every layer at twice the spacing: the same material per area.
@@ -156,7 +157,8 @@ std::vector<Polyline> grid_fill(const ExPolygons& area, const InfillParams& p, d
   std::vector<Polyline> out;
   for (double angle : {p.angle_deg, p.angle_deg + 90.0}) {
     auto lines = parallel_lines(area, spacing, angle);
-    auto joined = p.connect ? connect_lines(std::move(lines), area, 2.0 * spacing, kConnectorSlack * p.spacing) : lines;
+    auto joined =
+        p.connect ? connect_lines(std::move(lines), area, kConnectorGap * spacing, kConnectorSlack * p.spacing) : lines;
     out.insert(out.end(), joined.begin(), joined.end());
   }
   return out;

@@ -42,6 +42,9 @@ std::vector<Polyline> parallel_lines(const ExPolygons& area, double spacing, dou
 // so the connector stays on perimeter material; along a boundary between sparse and solid
 // infill (no perimeter there) it may overlap the neighbouring fill by that much.
 constexpr double kConnectorSlack = 0.1;
+// Lines are joined where the connector is shorter than this many spacings (every fill,
+// bridges included).
+constexpr double kConnectorGap = 2.0;
 std::vector<Polyline> connect_lines(std::vector<Polyline> lines, const ExPolygons& area, double max_gap,
                                     double slack = 0.0);
 

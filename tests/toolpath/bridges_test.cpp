@@ -139,7 +139,7 @@ TEST_CASE("a bridge resting on nothing, or on one side only, has no direction", 
   CHECK_FALSE(detect_bridge_direction(gap, ExPolygons{{rectangle(0, 0, 10, 20), {}}}, 0.4));
 }
 
-TEST_CASE("a given bridge angle turns the lines, automatic or not", "[toolpath][bridge]") {
+TEST_CASE("a given bridge angle of 90 degrees lays the lines along y", "[toolpath][bridge]") {
   FdmToolpathSettings s;
   s.bridges.angle_deg = 90.0;
   const auto layers = plan_fdm_toolpaths(arch(3, 2), s);
