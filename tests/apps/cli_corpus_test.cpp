@@ -151,6 +151,18 @@ TEST_CASE("real parts at 20k points: a blade tapering to a 0.3 mm edge is not an
   CHECK(r.out.find("boundary    closed (0 samples") != std::string::npos);
 }
 
+TEST_CASE("real parts at 20k points: a cube less a sphere, its faces meeting the cavity at 36 degrees, is closed",
+          "[cli][corpus]") {
+  // Debian's OpenSCAD example004: with only this sample's tangent plane asked, 80 samples
+  // along the acute edges were an open boundary at 20k points (230 at 100k) and the part
+  // was refused.
+  TempDir d;
+  const Prepared p = prepare(d, "example004");
+  const auto r = run_mlslice({"info", p.cloud, "--threads", "2"});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("boundary    closed (0 samples") != std::string::npos);
+}
+
 TEST_CASE(
     "real parts at 20k points: a scan with no bottom, cut with --cut auto, slices as the closed part above the cut",
     "[cli][corpus][cut]") {
