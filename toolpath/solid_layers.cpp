@@ -4,6 +4,18 @@
 
 namespace mlslice {
 
+namespace {
+
+// PrusaSlicer's margin in discover_horizontal_shells, in solid infill widths: a solid part
+// narrower than twice this is grown by it ("make sure the new internal solid is wide enough").
+constexpr double kNarrowShellWidths = 3.0;
+// The opening grows back this much more than it shrank, so that rounding on Clipper's grid
+// leaves no sliver along a wide part's edge to be taken for a narrow part (PrusaSlicer's
+// ClipperSafetyOffset, for the same reason).
+constexpr double kOpeningSafety = 1e-4;  // mm
+
+}  // namespace
+
 std::vector<SolidMask> solid_masks(const std::vector<ExPolygons>& regions, int top, int bottom) {
   const int n = static_cast<int>(regions.size());
   std::vector<SolidMask> out(regions.size());
@@ -30,6 +42,18 @@ std::vector<SolidMask> solid_masks(const std::vector<ExPolygons>& regions, int t
         top > 0 ? (k + 1 < n ? difference(r, regions[static_cast<std::size_t>(k + 1)]) : r) : ExPolygons{};
   }
   return out;
+}
+
+ExPolygons widen_narrow_solid(const ExPolygons& solid, const ExPolygons& fill_area, double width) {
+  if (solid.empty()) return solid;
+  const double margin = kNarrowShellWidths * width;
+  const ExPolygons wide = offset(offset(solid, -margin, JoinType::Miter), margin + kOpeningSafety, JoinType::Miter);
+  const ExPolygons narrow = difference(solid, wide);
+  if (narrow.empty()) return solid;
+  ExPolygons both = solid;
+  const ExPolygons grown = intersection(offset(narrow, margin, JoinType::Miter), fill_area);
+  both.insert(both.end(), grown.begin(), grown.end());
+  return union_regions(both);
 }
 
 }  // namespace mlslice

@@ -14,4 +14,11 @@ struct SolidMask {
 // regions[k]: layer k's region (bottom first). Past the last (first) layer counts as empty.
 std::vector<SolidMask> solid_masks(const std::vector<ExPolygons>& regions, int top, int bottom);
 
+// A layer's solid infill (`solid`, within its infill area `fill_area`, both in mm) with every
+// part too narrow to fill well widened into the infill area, as PrusaSlicer's horizontal
+// shells do: a part narrower than 2 × 3 solid widths (`width`, mm) grows by 3 widths, then is
+// clipped to `fill_area`. On a sloped wall the solid layers' band along the wall is a thin
+// sliver of the infill area; this makes it a band of about 3 lines. Wide parts are unchanged.
+ExPolygons widen_narrow_solid(const ExPolygons& solid, const ExPolygons& fill_area, double width);
+
 }  // namespace mlslice

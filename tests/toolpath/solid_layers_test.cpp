@@ -32,3 +32,20 @@ TEST_CASE("an overhang is solid above it, a step is solid below it", "[toolpath]
   CHECK(area(m[4].top_surface) == Approx(0.0).margin(1e-9));
   CHECK(area(m[9].top_surface) == Approx(400.0).margin(1e-6));
 }
+
+TEST_CASE("a thin solid band along a wall is widened into the infill area", "[toolpath][solid]") {
+  const ExPolygons fill{{square(0, 0, 20), {}}};
+  const double w = 0.45;
+  // A 0.3 mm band along the whole boundary: grows by 3 widths inwards (and is clipped outside).
+  const ExPolygons band{{square(0, 0, 20), {reversed(square(0.3, 0.3, 19.4))}}};
+  const double inside = 20 - 2 * (0.3 + 3 * w);
+  CHECK(area(widen_narrow_solid(band, fill, w)) == Approx(400 - inside * inside).margin(1e-3));
+  // A part wider than 6 widths is left as it is, and nothing is added next to it.
+  const ExPolygons wide{{square(5, 5, 10), {}}};
+  CHECK(area(widen_narrow_solid(wide, fill, w)) == Approx(100.0).margin(1e-6));
+  // Both at once: only the band grows.
+  ExPolygons both = band;
+  both.push_back(wide.front());
+  CHECK(area(widen_narrow_solid(both, fill, w)) == Approx(400 - inside * inside + 100).margin(1e-3));
+  CHECK(widen_narrow_solid({}, fill, w).empty());
+}
