@@ -41,6 +41,10 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "degrees (rectilinear turns 90° each layer; gyroid turns by this - 45°)")(
       "top-solid-layers", po::value(&t.top_solid_layers)->default_value(3), "solid layers under a top surface")(
       "bottom-solid-layers", po::value(&t.bottom_solid_layers)->default_value(3), "solid layers over a bottom")(
+      "ensure-vertical-shell-thickness",
+      po::value(&t.ensure_vertical_shell_thickness)->default_value(false)->implicit_value(true),
+      "solid infill where a sloped wall leaves the shell thinner than the solid layers (PrusaSlicer 2.5's "
+      "default: 0)")(
       "external-perimeters-first", po::bool_switch(&t.external_perimeters_first), "print the outer loop first")(
       "seam-position", po::value(&o.seam_position)->default_value("aligned"),
       "where loops start: aligned (concave corners, else the rear), nearest, rear or random")(

@@ -18,5 +18,6 @@ add_library(mlslice_toolpath
   polygon_set.cpp
   seam.cpp
   solid_layers.cpp
+  vertical_shells.cpp
 )
 target_link_libraries(mlslice_toolpath PUBLIC mlslice_core PRIVATE PkgConfig::POLYCLIPPING)

@@ -13,6 +13,7 @@
 #include "toolpath/perimeters.hpp"
 #include "toolpath/polygon_ops.hpp"
 #include "toolpath/solid_layers.hpp"
+#include "toolpath/vertical_shells.hpp"
 
 namespace mlslice {
 
@@ -31,6 +32,7 @@ struct BridgeFill {
 // An island's perimeters and its infill areas by kind (the first pass).
 struct IslandPlan {
   Perimeters per;
+  ExPolygons centre;  // the infill area: the inner boundary grown by the overlap
   ExPolygons sparse, solid, top;
   std::vector<BridgeFill> bridges;  // external: over air
 };
@@ -68,15 +70,23 @@ std::vector<BridgeFill> plan_external_bridges(const ExPolygons& centre, const Ex
   return out;
 }
 
-// An island's perimeters and infill areas: the inner area (grown by the overlap) split
-// into external bridges, top solid, solid and sparse infill.
-IslandPlan plan_island(const ExPolygon& island, const SolidMask& mask, const ExPolygons& air, const ExPolygons& below,
-                       int layer, const FdmToolpathSettings& s, double height) {
+// An island's perimeters and its infill area: the inner boundary grown by the overlap.
+IslandPlan start_island(const ExPolygon& island, const FdmToolpathSettings& s, double height) {
   const double w = s.extrusion_width, sp = bead_spacing(w, height);
   IslandPlan plan;
   plan.per = make_perimeters(ExPolygons{island}, s.perimeters, w, sp);
-  if (plan.per.inner.empty()) return plan;
-  const ExPolygons centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
+  if (!plan.per.inner.empty())
+    plan.centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
+  return plan;
+}
+
+// An island's infill area split into external bridges, top solid, solid (where `solid`, the
+// layer's solid part) and sparse infill.
+void split_island(IslandPlan& plan, const SolidMask& mask, const ExPolygons& solid, const ExPolygons& air,
+                  const ExPolygons& below, int layer, const FdmToolpathSettings& s, double height) {
+  const double w = s.extrusion_width, sp = bead_spacing(w, height);
+  const ExPolygons& centre = plan.centre;
+  if (centre.empty()) return;
   ExPolygons bridged;
   if (s.bridges.enabled && !air.empty()) {
     plan.bridges = plan_external_bridges(centre, air, below, s, layer, bridge_flow(s.bridges, w, sp).width);
@@ -85,9 +95,13 @@ IslandPlan plan_island(const ExPolygon& island, const SolidMask& mask, const ExP
   // A bridge has priority over a top surface (PrusaSlicer's: a one-layer slab is a bridge).
   const ExPolygons rest = bridged.empty() ? centre : difference(centre, bridged);
   plan.top = intersection(rest, offset(mask.top_surface, w, JoinType::Miter));
-  plan.solid = difference(intersection(rest, mask.solid), plan.top);
+  plan.solid = difference(intersection(rest, solid), plan.top);
+  // The solid layers' thin bands along a slope widened (PrusaSlicer's horizontal shells, which
+  // it skips with ensure_vertical_shell_thickness); a hollow part (no sparse infill) keeps its
+  // shells as they are (PrusaSlicer drops thin ones there).
+  if (!s.ensure_vertical_shell_thickness && s.fill_density > 0.0 && !plan.solid.empty())
+    plan.solid = widen_narrow_solid(plan.solid, plan.top.empty() ? rest : difference(rest, plan.top), w);
   plan.sparse = difference(difference(rest, plan.top), plan.solid);
-  return plan;
 }
 
 // Reports the parts too thin for a perimeter as warnings of the layer.
@@ -212,17 +226,29 @@ std::vector<ExtrusionPath> skirt_paths(const ExPolygons& region, const FdmToolpa
   return skirt;
 }
 
-// The first pass over one layer: every island's perimeters and infill areas.
-std::vector<IslandPlan> plan_layer(const std::vector<FdmLayerInput>& layers, const std::vector<SolidMask>& masks,
-                                   std::size_t k, const FdmToolpathSettings& s) {
+// The first pass over one layer, second step: every island's infill areas by kind, with the
+// layer's solid part `solid`.
+void split_layer(const std::vector<FdmLayerInput>& layers, const SolidMask& mask, const ExPolygons& solid,
+                 std::size_t k, const FdmToolpathSettings& s, std::vector<IslandPlan>& plans) {
   const ExPolygons& region = layers[k].region;
   const ExPolygons none;
   const ExPolygons& below = k > 0 ? layers[k - 1].region : none;
   const ExPolygons air = k > 0 && s.bridges.enabled ? over_air(region, below, s.extrusion_width) : ExPolygons{};
-  std::vector<IslandPlan> plans;
-  for (const ExPolygon& island : region)
-    plans.push_back(plan_island(island, masks[k], air, below, static_cast<int>(k), s, layers[k].height));
-  return plans;
+  for (IslandPlan& plan : plans) split_island(plan, mask, solid, air, below, static_cast<int>(k), s, layers[k].height);
+}
+
+// With ensure_vertical_shell_thickness: each layer's solid part by the vertical shells rule,
+// from the islands' infill areas.
+std::vector<ExPolygons> shell_solids(const std::vector<FdmLayerInput>& layers,
+                                     const std::vector<std::vector<IslandPlan>>& plans, const FdmToolpathSettings& s) {
+  std::vector<ShellLayer> shell(layers.size());
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    shell[k].region = layers[k].region;
+    for (const IslandPlan& p : plans[k]) shell[k].fill.insert(shell[k].fill.end(), p.centre.begin(), p.centre.end());
+  }
+  const double height = layers.empty() ? 0.2 : layers.back().height;
+  return vertical_shells(shell, s.top_solid_layers, s.bottom_solid_layers, s.extrusion_width,
+                         bead_spacing(s.extrusion_width, height));
 }
 
 // The part of each island's solid infill bridged over the sparse infill of the layers below.
@@ -299,9 +325,14 @@ std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& lay
   // First pass: perimeters and infill areas (an internal bridge needs the sparse infill of
   // the layers below); second pass: internal bridges and the paths.
   std::vector<std::vector<IslandPlan>> plans(layers.size());
+  parallel_for(layers.size(), s.threads, [&](std::size_t k) {
+    for (const ExPolygon& island : layers[k].region) plans[k].push_back(start_island(island, s, layers[k].height));
+  });
+  const std::vector<ExPolygons> shells =
+      s.ensure_vertical_shell_thickness ? shell_solids(layers, plans, s) : std::vector<ExPolygons>{};
   std::vector<ExPolygons> sparse(layers.size());
   parallel_for(layers.size(), s.threads, [&](std::size_t k) {
-    plans[k] = plan_layer(layers, masks, k, s);
+    split_layer(layers, masks[k], shells.empty() ? masks[k].solid : shells[k], k, s, plans[k]);
     for (const IslandPlan& p : plans[k]) sparse[k].insert(sparse[k].end(), p.sparse.begin(), p.sparse.end());
   });
   std::vector<PrintLayer> out(layers.size());

@@ -20,6 +20,9 @@ struct FdmToolpathSettings {
   double fill_angle = 45.0;   // degrees
   int top_solid_layers = 3;
   int bottom_solid_layers = 3;
+  // PrusaSlicer's ensure_vertical_shell_thickness (2.5's default: off): the solid layers by
+  // toolpath/vertical_shells.hpp instead of toolpath/solid_layers.hpp.
+  bool ensure_vertical_shell_thickness = false;
   double infill_overlap = 0.25;  // of the bead spacing: infill reaches into the innermost perimeter
   int skirts = 1;
   double skirt_distance = 6.0;  // mm from the first layer's outline

@@ -364,7 +364,7 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
   const std::string head =
-      "warning: 152 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+      "warning: 151 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
       "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
   const std::string g = slurp(d.file("b.gcode"));
@@ -642,6 +642,27 @@ TEST_CASE("an arch sliced to G-code: bridge lines across its gap at bridge_speed
   std::size_t restored = 0;
   for (std::size_t at = 0; (at = g.find("\nM106 S89 ; fan 35 %\n", at)) != std::string::npos; ++at) ++restored;
   CHECK(restored == runs + 1);
+}
+
+TEST_CASE("ensure_vertical_shell_thickness: off by default, on from a profile, a bad value a one-line error",
+          "[cli][gcode][shells][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode")});
+  REQUIRE(r.status == 0);
+  CHECK(slurp(d.file("b.gcode")).find("; ensure-vertical-shell-thickness = 0\n") != std::string::npos);
+  spit(d.file("p.ini"), "ensure_vertical_shell_thickness = 1\n");
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", d.file("p.ini")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("ensure_vertical_shell_thickness") == std::string::npos);  // not ignored
+  CHECK(slurp(d.file("b.gcode")).find("; ensure-vertical-shell-thickness = 1\n") != std::string::npos);
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("c.gcode"), "--ensure-vertical-shell-thickness", "maybe"});
+  CHECK(r.status == 1);
+  CHECK(r.err ==
+        "error: the argument ('maybe') for option '--ensure-vertical-shell-thickness' is invalid. Valid choices are "
+        "'on|off', 'yes|no', '1|0' and 'true|false'\n");
+  CHECK_FALSE(std::filesystem::exists(d.file("c.gcode")));
 }
 
 TEST_CASE("a profile's bridge settings take effect, bad ones are one-line errors", "[cli][gcode][bridge][profile]") {

@@ -5,6 +5,7 @@
 #include "toolpath/fdm_toolpaths.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "support/polygons.hpp"
 #include "toolpath/perimeters.hpp"
@@ -89,5 +90,124 @@ TEST_CASE("toolpaths do not depend on the thread count", "[toolpath][fdm]") {
   for (std::size_t k = 0; k < a.size(); ++k) {
     REQUIRE(a[k].paths.size() == b[k].paths.size());
     for (std::size_t i = 0; i < a[k].paths.size(); ++i) REQUIRE(a[k].paths[i].points == b[k].paths[i].points);
+  }
+}
+
+namespace {
+
+// Counter-clockwise circle of radius r about (cx, cy), n vertices.
+Polygon circle(double cx, double cy, double r, int n = 180) {
+  Polygon p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    p.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a));
+  }
+  return p;
+}
+
+// The total length of a layer's paths of one role, mm.
+double role_length(const PrintLayer& layer, PathRole role) {
+  double len = 0;
+  for (const ExtrusionPath& p : layer.paths)
+    if (p.role == role)
+      for (std::size_t i = 1; i < p.points.size(); ++i) len += (p.points[i] - p.points[i - 1]).norm();
+  return len;
+}
+
+// A cone: n layers of height h, the radius falling from 12 mm by dr a layer.
+std::vector<FdmLayerInput> cone(int n, double h, double dr) {
+  std::vector<FdmLayerInput> in;
+  for (int k = 0; k < n; ++k) in.push_back({h * (k + 1), h, {{circle(100, 100, 12 - dr * k), {}}}, {}});
+  return in;
+}
+
+}  // namespace
+
+TEST_CASE("a cone's solid layers lie along its sloped wall as a band about 3 lines wide", "[toolpath][fdm]") {
+  // 20 layers of 0.3 mm, the radius falling 0.4 mm a layer (a wall 53 degrees from the
+  // vertical): each layer's top solid layers reach 3 x 0.4 mm in from its contour, only
+  // about 0.3 mm past the perimeters.
+  const int n = 20;
+  const double h = 0.3, dr = 0.4;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.15;
+  const auto layers = plan_fdm_toolpaths(cone(n, h, dr), s);
+  const double w = s.extrusion_width, sp = bead_spacing(w, h);
+  const double fill_inset = 0.5 * w + (s.perimeters - 0.5) * sp + 0.5 * sp - s.infill_overlap * sp;
+  for (int k = s.bottom_solid_layers; k < n - s.top_solid_layers; ++k) {
+    CAPTURE(k);
+    const double solid_len = role_length(layers[static_cast<std::size_t>(k)], PathRole::SolidInfill);
+    const double sparse_len = role_length(layers[static_cast<std::size_t>(k)], PathRole::InternalInfill);
+    // The band: from the infill area's edge 3 widths further in than the solid layers reach.
+    const double outer = 12 - dr * k - fill_inset, reach = 12 - dr * (k + s.top_solid_layers);
+    const double inner = reach - 3 * w;
+    const double band = M_PI * (outer * outer - inner * inner);
+    CHECK(solid_len * sp > 0.8 * band);
+    CHECK(solid_len * sp < 1.2 * band);
+    CHECK(sparse_len > 0.0);  // the middle stays sparse
+  }
+}
+
+TEST_CASE("ensure vertical shell thickness: solid infill along a cone's wall as wide as the slope leaves the shell thin",
+          "[toolpath][fdm][shells]") {
+  // The same cone: the infill area of layer k is infill on the next two layers (the top
+  // solid layers but one) only 2 x 0.4 mm in from its edge; that band is solid, grown by
+  // 0.3 x 1.05 spacings (PrusaSlicer's opening).
+  const int n = 20;
+  const double h = 0.3, dr = 0.4;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.15;
+  s.ensure_vertical_shell_thickness = true;
+  const auto layers = plan_fdm_toolpaths(cone(n, h, dr), s);
+  const double w = s.extrusion_width, sp = bead_spacing(w, h);
+  const double fill_inset = 0.5 * w + (s.perimeters - 0.5) * sp + 0.5 * sp - s.infill_overlap * sp;
+  for (int k = s.bottom_solid_layers; k < n - s.top_solid_layers; ++k) {
+    CAPTURE(k);
+    const double outer = 12 - dr * k - fill_inset;
+    const double inner = outer - (s.top_solid_layers - 1) * dr - 0.3 * 1.05 * sp;
+    const double band = M_PI * (outer * outer - inner * inner);
+    // The lines' length x spacing against the band's area; the connectors along a narrow
+    // band's edges add length.
+    const double solid = role_length(layers[static_cast<std::size_t>(k)], PathRole::SolidInfill) * sp;
+    CHECK(solid > 0.8 * band);
+    CHECK(solid < 1.4 * band);
+    // Every solid line inside the band (to a rounded corner's 0.01 mm).
+    for (const ExtrusionPath& p : layers[static_cast<std::size_t>(k)].paths)
+      if (p.role == PathRole::SolidInfill)
+        for (const auto& q : p.points) {
+          const double r = (q - Eigen::Vector2d(100, 100)).norm();
+          CHECK(r < outer + 0.01);
+          CHECK(r > inner - 0.01);
+        }
+    CHECK(role_length(layers[static_cast<std::size_t>(k)], PathRole::InternalInfill) > 0.0);
+  }
+  // Off (the default): the solid layers' thin band widened by 3 widths instead, a wider band.
+  s.ensure_vertical_shell_thickness = false;
+  const auto off = plan_fdm_toolpaths(cone(n, h, dr), s);
+  CHECK(role_length(off[8], PathRole::SolidInfill) > 1.5 * role_length(layers[8], PathRole::SolidInfill));
+}
+
+TEST_CASE("ensure vertical shell thickness: a box is solid in its top and bottom layers only", "[toolpath][fdm][shells]") {
+  const ExPolygons ring{{square(90, 90, 20), {reversed(square(97, 97, 6))}}};
+  std::vector<FdmLayerInput> in;
+  for (int k = 0; k < 12; ++k) in.push_back({0.3 * (k + 1), 0.3, ring, {}});
+  FdmToolpathSettings s;
+  s.ensure_vertical_shell_thickness = true;
+  const auto on = plan_fdm_toolpaths(in, s);
+  s.ensure_vertical_shell_thickness = false;
+  const auto off = plan_fdm_toolpaths(in, s);
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    CAPTURE(k);
+    const bool solid = k < 3 || k >= 9;
+    double filled = 0;
+    for (PathRole r : {PathRole::SolidInfill, PathRole::TopSolidInfill, PathRole::BridgeInfill})
+      filled += role_length(on[k], r);
+    CHECK((filled > 0) == solid);
+    CHECK((role_length(on[k], PathRole::InternalInfill) > 0) == !solid);
+    // The same infill as without the rule (to Clipper's rounding).
+    for (PathRole r : {PathRole::SolidInfill, PathRole::TopSolidInfill, PathRole::BridgeInfill, PathRole::InternalInfill})
+      CHECK(role_length(on[k], r) == Approx(role_length(off[k], r)).epsilon(0.005).margin(1e-6));
   }
 }

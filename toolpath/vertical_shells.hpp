@@ -1,0 +1,27 @@
+#pragma once
+// PrusaSlicer's `ensure_vertical_shell_thickness` (2.5's discover_vertical_shells, one
+// region): where a sloped wall would leave the shell over or under a layer's infill thinner
+// than the solid layers, that part of the infill is made solid. It replaces the solid layers
+// of toolpath/solid_layers.hpp (solid_masks) when on.
+#include "toolpath/polygon_set.hpp"
+
+namespace mlslice {
+
+struct ShellLayer {
+  ExPolygons region;  // the layer's region (mm)
+  ExPolygons fill;    // its infill area, inside the perimeters (mm)
+};
+
+// For each layer (bottom first), the part of its infill area to print solid:
+// - its own exposed top and bottom (R_k − R_{k±1}, opened by a tenth of `width` as
+//   PrusaSlicer's surface detection opens them), as the solid layers have them;
+// - the exposed tops of the next `top` − 1 layers and the exposed bottoms of the previous
+//   `bottom` − 1, each grown by 1.05 `spacing` (mm, the solid infill's);
+// - what of its infill area is not infill on every one of those layers as well (there a
+//   neighbour's perimeters lie over or under it: the shell is thin).
+// The last two are opened (narrower than 1.05 `spacing` dropped) and grown by 0.3 × 1.05
+// `spacing` into the infill area, as PrusaSlicer does. top or bottom 0 leaves that side out.
+std::vector<ExPolygons> vertical_shells(const std::vector<ShellLayer>& layers, int top, int bottom, double width,
+                                        double spacing);
+
+}  // namespace mlslice
