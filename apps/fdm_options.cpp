@@ -44,8 +44,8 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "ensure-vertical-shell-thickness",
       po::value(&t.ensure_vertical_shell_thickness)->default_value(false)->implicit_value(true),
       "solid infill where a sloped wall leaves the shell thinner than the solid layers (PrusaSlicer 2.5's "
-      "default: 0)")(
-      "external-perimeters-first", po::bool_switch(&t.external_perimeters_first), "print the outer loop first")(
+      "default: 0)")("external-perimeters-first", po::bool_switch(&t.external_perimeters_first),
+                     "print the outer loop first")(
       "seam-position", po::value(&o.seam_position)->default_value("aligned"),
       "where loops start: aligned (concave corners, else the rear), nearest, rear or random")(
       "infill-overlap", po::value(&t.infill_overlap)->default_value(0.25), "of the width, into the perimeters")(

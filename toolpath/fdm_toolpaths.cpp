@@ -75,8 +75,7 @@ IslandPlan start_island(const ExPolygon& island, const FdmToolpathSettings& s, d
   const double w = s.extrusion_width, sp = bead_spacing(w, height);
   IslandPlan plan;
   plan.per = make_perimeters(ExPolygons{island}, s.perimeters, w, sp);
-  if (!plan.per.inner.empty())
-    plan.centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
+  if (!plan.per.inner.empty()) plan.centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
   return plan;
 }
 

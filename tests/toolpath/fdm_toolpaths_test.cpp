@@ -149,8 +149,9 @@ TEST_CASE("a cone's solid layers lie along its sloped wall as a band about 3 lin
   }
 }
 
-TEST_CASE("ensure vertical shell thickness: solid infill along a cone's wall as wide as the slope leaves the shell thin",
-          "[toolpath][fdm][shells]") {
+TEST_CASE(
+    "ensure vertical shell thickness: solid infill along a cone's wall as wide as the slope leaves the shell thin",
+    "[toolpath][fdm][shells]") {
   // The same cone: the infill area of layer k is infill on the next two layers (the top
   // solid layers but one) only 2 x 0.4 mm in from its edge; that band is solid, grown by
   // 0.3 x 1.05 spacings (PrusaSlicer's opening).
@@ -189,7 +190,8 @@ TEST_CASE("ensure vertical shell thickness: solid infill along a cone's wall as 
   CHECK(role_length(off[8], PathRole::SolidInfill) > 1.5 * role_length(layers[8], PathRole::SolidInfill));
 }
 
-TEST_CASE("ensure vertical shell thickness: a box is solid in its top and bottom layers only", "[toolpath][fdm][shells]") {
+TEST_CASE("ensure vertical shell thickness: a box is solid in its top and bottom layers only",
+          "[toolpath][fdm][shells]") {
   const ExPolygons ring{{square(90, 90, 20), {reversed(square(97, 97, 6))}}};
   std::vector<FdmLayerInput> in;
   for (int k = 0; k < 12; ++k) in.push_back({0.3 * (k + 1), 0.3, ring, {}});
@@ -207,7 +209,8 @@ TEST_CASE("ensure vertical shell thickness: a box is solid in its top and bottom
     CHECK((filled > 0) == solid);
     CHECK((role_length(on[k], PathRole::InternalInfill) > 0) == !solid);
     // The same infill as without the rule (to Clipper's rounding).
-    for (PathRole r : {PathRole::SolidInfill, PathRole::TopSolidInfill, PathRole::BridgeInfill, PathRole::InternalInfill})
+    for (PathRole r :
+         {PathRole::SolidInfill, PathRole::TopSolidInfill, PathRole::BridgeInfill, PathRole::InternalInfill})
       CHECK(role_length(on[k], r) == Approx(role_length(off[k], r)).epsilon(0.005).margin(1e-6));
   }
 }
