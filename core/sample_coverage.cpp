@@ -9,16 +9,32 @@
 
 namespace mlslice {
 
+std::vector<std::uint32_t> slab_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h) {
+  std::vector<std::uint32_t> slab;
+  for (std::uint32_t i = 0; i < cloud.size(); ++i)
+    if (std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h) slab.push_back(i);
+  return slab;
+}
+
 std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
                               const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  return uncovered_samples(cloud, slab_samples(cloud, f, zs, h), f, zs, h, contours, where);
+}
+
+std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
+                                 const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  return unsupported_contours(cloud, slab_samples(cloud, f, zs, h), f, zs, h, contours, where);
+}
+
+std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
   std::vector<Eigen::Vector3d> along;  // contour points at most kCoverStep h apart
   for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along);
   std::unique_ptr<UniformGridIndex> index;
   if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
   std::vector<std::uint32_t> hits;
   std::size_t count = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (!(std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h)) continue;
+  for (const std::uint32_t i : slab) {
     if (!cloud.normals.empty() && std::abs(cloud.normals[i].dot(f.d)) >= kFaceParallel) continue;
     if (index) index->radius_search(f.onto(cloud.points[i], zs), kCoverRadius * h, hits);
     if (index && !hits.empty()) continue;
@@ -27,11 +43,12 @@ std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, 
   return count;
 }
 
-std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
-                                 const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+std::size_t unsupported_contours(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
+                                 const HeightFunction& f, double zs, double h, const std::vector<Contour>& contours,
+                                 Eigen::Vector3d& where) {
   std::vector<Eigen::Vector3d> beside;  // the slab's samples, whatever their faces, on the plane
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (std::abs(f(cloud.points[i]) - zs) < kCoverSlab * h) beside.push_back(f.onto(cloud.points[i], zs));
+  beside.reserve(slab.size());
+  for (const std::uint32_t i : slab) beside.push_back(f.onto(cloud.points[i], zs));
   std::unique_ptr<UniformGridIndex> index;
   if (!beside.empty()) index = std::make_unique<UniformGridIndex>(beside, kCoverRadius * h);
   std::vector<std::uint32_t> hits;

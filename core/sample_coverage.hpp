@@ -8,6 +8,7 @@
 // at the samples of the coverage slab, within kCoverSlab h of the plane.
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/contour_march.hpp"
@@ -51,5 +52,14 @@ std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, 
 // kCoverSlab h under a face is not seen. Returns how many, and a point of one in `where`.
 std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
                                  const std::vector<Contour>& contours, Eigen::Vector3d& where);
+
+// The slab's samples (indices into the cloud), for a caller that runs both tests on one
+// plane: each test's form with `slab` skips its own pass over the whole cloud.
+std::vector<std::uint32_t> slab_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h);
+std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
+std::size_t unsupported_contours(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
+                                 const HeightFunction& f, double zs, double h, const std::vector<Contour>& contours,
+                                 Eigen::Vector3d& where);
 
 }  // namespace mlslice

@@ -275,11 +275,11 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
 
 // A layer whose count agrees (Ok) with a contour no sample supports is NearEvent
 // (core/sample_coverage.hpp, unsupported_contours).
-void note_unsupported(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
-                      const std::vector<Contour>& contours, Layer& layer) {
+void note_unsupported(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                      double zs, double h, const std::vector<Contour>& contours, Layer& layer) {
   if (layer.status != LayerStatus::Ok) return;
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
-  const std::size_t unsupported = unsupported_contours(cloud, f, zs, h, contours, where);
+  const std::size_t unsupported = unsupported_contours(cloud, slab, f, zs, h, contours, where);
   if (unsupported == 0) return;
   layer.status = LayerStatus::NearEvent;
   std::ostringstream w;
@@ -291,10 +291,10 @@ void note_unsupported(const PointCloud& cloud, const HeightFunction& f, double z
 
 // A layer (but a Mismatch) whose contours leave kMinUncovered samples or more out is
 // Uncovered (core/sample_coverage.hpp, uncovered_samples).
-void note_uncovered(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
-                    const std::vector<Contour>& contours, Layer& layer) {
+void note_uncovered(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
+                    double h, const std::vector<Contour>& contours, Layer& layer) {
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
-  const std::size_t lost = uncovered_samples(cloud, f, zs, h, contours, where);
+  const std::size_t lost = uncovered_samples(cloud, slab, f, zs, h, contours, where);
   if (lost < kMinUncovered || layer.status == LayerStatus::Mismatch) return;
   layer.status = LayerStatus::Uncovered;
   std::ostringstream w;
@@ -621,8 +621,12 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   bool near_critical = layer.status == LayerStatus::NearEvent;
   for (const CriticalPoint& e : ents) near_critical |= !comb && std::abs(e.height - zs) < kEventBand * h;
   note_pockets(pockets, layer);
-  note_unsupported(surface.cloud(), f, zs, h, contours, layer);
-  if (!near_critical) note_uncovered(surface.cloud(), f, zs, h, contours, layer);
+  // One pass over the samples for both coverage tests.
+  const std::vector<std::uint32_t> slab = layer.status == LayerStatus::Ok || !near_critical
+                                              ? slab_samples(surface.cloud(), f, zs, h)
+                                              : std::vector<std::uint32_t>{};
+  note_unsupported(surface.cloud(), slab, f, zs, h, contours, layer);
+  if (!near_critical) note_uncovered(surface.cloud(), slab, f, zs, h, contours, layer);
   return layer;
 }
 
