@@ -8,6 +8,7 @@ add_executable(mlslice
   command_slice.cpp
   command_info.cpp
   command_sample.cpp
+  analysis_options.cpp
   fdm_options.cpp
   input_options.cpp
   output_names.cpp

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/analysis_options.hpp"
 #include "apps/command_line.hpp"
 #include "apps/input_options.hpp"
 #include "apps/timer.hpp"
@@ -184,6 +185,7 @@ void write_ply(const std::string& path, const MorseAnalysis& a) {
 
 int run_analyze(const Args& args) {
   InputOptions input;
+  AnalysisOptions analysis;
   std::string file, json, ply, direction = "0,0,1";
   double persistence = 0;
   po::options_description options("Options");
@@ -194,6 +196,7 @@ int run_analyze(const Args& args) {
       "persistence", po::value(&persistence),
       "critical points closer in height than this (mm) and within 3 h of each other form one entity "
       "(default 0.5 h)");
+  options.add(analysis_options_description(analysis));
   options.add(input_options_description(input));
   po::positional_options_description positional;
   positional.add("input", 1);
@@ -209,6 +212,7 @@ int run_analyze(const Args& args) {
     return 0;
   if (vm.count("persistence") && !(persistence > 0))
     throw InputError("--persistence: expected a positive height in mm");
+  const TopologyRoute route = topology_route(analysis);
   Timer total;
   PreparedInput in = prepare_input(file, input);
   if (!in.size_warning.empty()) std::cerr << "warning: " << file << ": " << in.size_warning << "\n";
@@ -219,6 +223,7 @@ int run_analyze(const Args& args) {
   MorseOptions mo;
   mo.f.d = parse_direction(direction);
   mo.entities.persistence = persistence;
+  mo.route = route;
   mo.threads = input.threads;
   const MorseAnalysis a = analyse_morse(*in.surface, mo);
   StageTimes timing = in.timing;

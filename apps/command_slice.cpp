@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "apps/analysis_options.hpp"
 #include "apps/command_line.hpp"
 #include "apps/fdm_options.hpp"
 #include "apps/input_options.hpp"
@@ -285,6 +286,8 @@ int run_slice(const Args& args) {
       "stamp", po::bool_switch(&stamp), "write the date into the CLI header ($$DATE)")(
       "report", po::value(&report),
       "JSON report: layers, ζ, critical points, timing (a file; in batch mode a folder: one per job + summary.json)");
+  AnalysisOptions analysis;
+  options.add(analysis_options_description(analysis));
   options.add(input_options_description(input));
   std::vector<std::string> profiles;
   std::string save_profile;
@@ -333,6 +336,7 @@ int run_slice(const Args& args) {
     return 0;
   if (!(layer_height > 0)) throw InputError("--layer-height: expected a positive thickness in mm");
   if (!(chord_tol > 0)) throw InputError("--chord-tol: expected a positive length in mm");
+  const TopologyRoute route = topology_route(analysis);
   if (!(cli_units > 0)) throw InputError("--cli-units: expected a positive number of mm per unit");
   if (cli_format != "ascii" && cli_format != "binary")
     throw InputError("--cli-format: '" + cli_format + "', expected ascii or binary");
@@ -524,6 +528,7 @@ int run_slice(const Args& args) {
     meter.update(job, "analysis");
     StageTimes timing = in.timing;
     MorseOptions mo;
+    mo.route = route;
     mo.threads = threads;
     const MorseAnalysis a = analyse_morse(*in.surface, mo);
     timing.insert(timing.end(), a.timing.begin(), a.timing.end());
@@ -535,13 +540,13 @@ int run_slice(const Args& args) {
       return 3;
     }
     double zmin = 0, zmax = 0;
-    if (!a.entities.entities.empty()) {
-      // The surface's lowest and highest critical points, within the samples' heights: a
-      // stray sheet of the MLS zero set beyond every sample (seen 12 mm under the chamfered
+    if (const HeightRange range = surface_height_range(a, HeightFunction{}); range.valid) {
+      // The surface's lowest and highest points, within the samples' heights: a stray
+      // sheet of the MLS zero set beyond every sample (seen 12 mm under the chamfered
       // block, docs/real-parts.md) is not part of the print.
       const BoundingBox samples = bounding_box(in.cloud.points);
-      zmin = std::max(a.entities.entities.front().height, samples.min.z());
-      zmax = std::min(a.entities.entities.back().height, samples.max.z());
+      zmin = std::max(range.low, samples.min.z());
+      zmax = std::min(range.high, samples.max.z());
     }
     // --cut: the print starts at the cut; below it lies the cap and the band where the
     // surface rounds the cap's edge (core/planar_cut.hpp).

@@ -1,5 +1,6 @@
 #include "core/morse_analysis.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -79,6 +80,32 @@ void check_critical_points(MorseAnalysis& a) {
          " was found: a closed surface has both (its critical points were lost or cancelled)");
 }
 
+// The combinatorial surface's own checks, independent of the critical points: every
+// component a closed surface (χ even, at most 2), and no more than kMaxFarArea h² of it
+// away from the samples.
+std::vector<std::string> combinatorial_failures(const CombinatorialAnalysis& c) {
+  const SurfaceTopology& t = c.topology;
+  std::vector<std::string> own;
+  for (const SurfaceComponent& k : t.components)
+    if (!k.negligible && (k.euler > 2 || k.euler % 2 != 0)) {
+      std::ostringstream s;
+      s << "a component of the combinatorial surface has χ = " << k.euler << " (a closed surface has an even χ <= 2)";
+      own.push_back(s.str());
+    }
+  // Surface where no data is: the combinatorial surface built its topology from signs
+  // the samples do not support (past a blade's edge the two sides' planes call the gap
+  // between them inside, up to the samples' box).
+  const double far_limit = kMaxFarArea * c.surface.h * c.surface.h;
+  if (t.far_area > far_limit) {
+    std::ostringstream s;
+    s << "the combinatorial surface has " << t.far_area << " mm² farther than " << kFarRadius
+      << " h from every sample (more than " << far_limit << " mm²), around (" << t.far_at.x() << ", " << t.far_at.y()
+      << ", " << t.far_at.z() << ")";
+    own.push_back(s.str());
+  }
+  return own;
+}
+
 }  // namespace
 
 // Genus, components, the source of ζ and the final verdict. When the critical points pass
@@ -94,24 +121,7 @@ void settle_topology(MorseAnalysis& a) {
   const bool closed = c && c->surface.status == CombinatorialStatus::Ok && c->topology.boundary_edges == 0;
   if (closed) {
     const SurfaceTopology& t = c->topology;
-    std::vector<std::string> own;  // the combinatorial surface's own failures
-    for (const SurfaceComponent& k : t.components)
-      if (!k.negligible && (k.euler > 2 || k.euler % 2 != 0)) {
-        std::ostringstream s;
-        s << "a component of the combinatorial surface has χ = " << k.euler << " (a closed surface has an even χ <= 2)";
-        own.push_back(s.str());
-      }
-    // Surface where no data is: the combinatorial surface built its topology from signs
-    // the samples do not support (past a blade's edge the two sides' planes call the gap
-    // between them inside, up to the samples' box).
-    const double far_limit = kMaxFarArea * c->surface.h * c->surface.h;
-    if (t.far_area > far_limit) {
-      std::ostringstream s;
-      s << "the combinatorial surface has " << t.far_area << " mm² farther than " << kFarRadius
-        << " h from every sample (more than " << far_limit << " mm²), around (" << t.far_at.x() << ", "
-        << t.far_at.y() << ", " << t.far_at.z() << ")";
-      own.push_back(s.str());
-    }
+    std::vector<std::string> own = combinatorial_failures(*c);
     // The critical points' checks can all hold with a wrong count of minima and maxima;
     // then their component count parts from the samples' own (an independent count) while
     // the combinatorial surface's matches it, and the critical points are the wrong ones
@@ -195,6 +205,32 @@ void check_noise(const MlsSurface& surface, MorseAnalysis& a, unsigned threads) 
   a.failures.push_back(s.str());
 }
 
+// Whether the combinatorial surface alone settles the topology: closed, its own checks
+// hold and its pocket area is within kMaxPocketArea h².
+bool combinatorial_settles(const MorseAnalysis& a) {
+  const CombinatorialAnalysis& c = *a.combinatorial;
+  if (c.surface.status != CombinatorialStatus::Ok || c.topology.boundary_edges != 0) return false;
+  if (!combinatorial_failures(c).empty()) return false;
+  return a.pocket_area <= kMaxPocketArea * c.surface.h * c.surface.h;
+}
+
+// TopologyRoute::CombinatorialFirst when the combinatorial surface settles the topology:
+// it is ζ's source, and only the checks independent of the critical points are made (the
+// samples' parts, the noise).
+void settle_without_critical_points(const MlsSurface& surface, MorseAnalysis& a, unsigned threads) {
+  Stopwatch clock;
+  const SurfaceTopology& t = a.combinatorial->topology;
+  a.zeta_source = ZetaSource::CombinatorialSurface;
+  a.euler_characteristic = t.euler;
+  a.components = static_cast<int>(t.counted);
+  a.genus = t.genus;
+  a.sample_parts = count_sample_parts(surface, kSamplePartsRadius * surface.h());
+  a.timing.emplace_back("sample_parts", clock.lap());
+  settle_topology(a);
+  check_noise(surface, a, threads);
+  a.timing.emplace_back("noise_check", clock.lap());
+}
+
 }  // namespace
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
@@ -209,6 +245,10 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
     a.pocket_area = pockets.area;
     a.pocket_at = pockets.at;
     a.timing.emplace_back("pockets", clock.lap());
+  }
+  if (o.route == TopologyRoute::CombinatorialFirst && a.combinatorial && combinatorial_settles(a)) {
+    settle_without_critical_points(surface, a, o.threads);
+    return a;
   }
   CandidateOptions co = o.candidates;
   co.threads = o.threads;
@@ -233,6 +273,28 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
   a.timing.emplace_back("noise_check", clock.lap());
   a.warnings.insert(a.warnings.begin(), a.entities.warnings.begin(), a.entities.warnings.end());
   return a;
+}
+
+HeightRange surface_height_range(const MorseAnalysis& analysis, const HeightFunction& f) {
+  HeightRange r;
+  const auto& ents = analysis.entities.entities;
+  if (!ents.empty()) {
+    r.valid = true;
+    r.low = ents.front().height;
+    r.high = ents.back().height;
+    return r;
+  }
+  if (!analysis.combinatorial) return r;
+  const CombinatorialSurface& cs = analysis.combinatorial->surface;
+  const SurfaceTopology& t = analysis.combinatorial->topology;
+  for (std::size_t v = 0; v < cs.vertices.size(); ++v) {
+    if (t.components[t.vertex_component[v]].negligible) continue;
+    const double z = f(cs.vertices[v]);
+    r.low = r.valid ? std::min(r.low, z) : z;
+    r.high = r.valid ? std::max(r.high, z) : z;
+    r.valid = true;
+  }
+  return r;
 }
 
 }  // namespace mlslice

@@ -14,11 +14,23 @@
 
 namespace mlslice {
 
+// Which topology is tried first (docs/morse-analysis.md, "Which one the analysis uses").
+enum class TopologyRoute {
+  // The paper's: the critical points, their Morse-Smale complex and Reeb graph; the
+  // combinatorial surface where their checks fail.
+  CriticalPointsFirst,
+  // The combinatorial surface when it is closed and its own checks hold (χ of each
+  // component, area away from the samples, pocket area); then the critical points are
+  // not computed (MorseAnalysis::entities and reeb stay empty). Otherwise as above.
+  CombinatorialFirst,
+};
+
 struct MorseOptions {
   HeightFunction f;
   CandidateOptions candidates;
   EntityOptions entities;
   CombinatorialOptions combinatorial;
+  TopologyRoute route = TopologyRoute::CriticalPointsFirst;
   unsigned threads = 0;
 };
 
@@ -85,6 +97,16 @@ constexpr double kMaxPocketArea = 20.0;
 constexpr std::size_t kNoiseDensityProbes = 200;
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& options);
+
+// The heights (mm, along the analysis's direction) between which the surface lies: its
+// lowest and highest critical entities, or without them (TopologyRoute::CombinatorialFirst)
+// the lowest and highest vertex of the combinatorial surface's components that count.
+// `valid` is false when the analysis has neither.
+struct HeightRange {
+  bool valid = false;
+  double low = 0.0, high = 0.0;
+};
+HeightRange surface_height_range(const MorseAnalysis& analysis, const HeightFunction& f);
 
 // The step of analyse_morse that reconciles the critical points' result (genus,
 // components, failures already in `a`) with the combinatorial surface's and the samples'

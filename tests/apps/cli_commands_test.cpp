@@ -206,6 +206,39 @@ TEST_CASE("analyze writes the JSON and PLY of the bundled double torus", "[cli][
   CHECK(slurp(d.file("a.ply")).find("element edge") != std::string::npos);
 }
 
+TEST_CASE("analyze with --topology surface takes the double torus's topology from the combinatorial surface alone",
+          "[cli][analyze]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  const auto r = run_mlslice({"analyze", example, "--json", d.file("a.json"), "--topology", "surface"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("0 critical entities (0 max, 0 top saddle, 0 bottom saddle, 0 min), χ = -2, genus 2, 0 Reeb arcs") !=
+        std::string::npos);
+  CHECK(r.out.find("topology from the combinatorial surface (1 component(s))") != std::string::npos);
+  const std::string json = slurp(d.file("a.json"));
+  for (const char* key : {"\"genus\": 2", "\"components\": 1", "\"euler_characteristic\": -2", "\"used\": true",
+                          "\"combinatorial\":", "\"sample_parts\":", "\"checks_failed\": []"})
+    CHECK(json.find(key) != std::string::npos);
+  // The critical points were not computed: none listed, and no time spent on them.
+  CHECK(json.find("\"critical_points\": []") != std::string::npos);
+  CHECK(json.find("\"integral_lines\": 0") != std::string::npos);
+  CHECK(json.find("\"refine\":") == std::string::npos);
+}
+
+TEST_CASE("analyze and slice refuse an unknown --topology", "[cli][analyze]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  for (const char* command : {"analyze", "slice"}) {
+    const auto r = std::string(command) == "analyze"
+                       ? run_mlslice({"analyze", example, "--json", d.file("a.json"), "--topology", "fast"})
+                       : run_mlslice({"slice", example, "-o", d.file("a.cli"), "--topology", "fast"});
+    CHECK(r.status == 1);
+    CHECK(r.err == "error: --topology: expected paper or surface, got 'fast'\n");
+  }
+  CHECK(d.entries().empty());
+}
+
 TEST_CASE("analyze refuses a bad direction", "[cli][analyze]") {
   test::TempDir d;
   const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
@@ -270,6 +303,30 @@ TEST_CASE("slice writes CLI, SLC and SVG that inspect reads back, every layer ma
   for (const char* key : {"\"layers\":", "\"zeta\":", "\"status\": \"ok\"", "\"mismatched_layers\": 0",
                           "\"mls\":", "\"timing_s\":", "\"slice\":", "\"bias_correction\": true", "\"bias_shift\":"})
     CHECK(report.find(key) != std::string::npos);
+}
+
+TEST_CASE("slice with --topology surface lays the double torus's layers between the combinatorial surface's ends",
+          "[cli][slice]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  std::vector<test::CliAsciiLayer> stacks[2];
+  int k = 0;
+  for (const char* route : {"paper", "surface"}) {
+    const std::string out = d.file(std::string(route) + ".cli");
+    const auto r = run_mlslice({"slice", example, "-o", out, "--layer-height", "1.0", "--topology", route});
+    CAPTURE(route, r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("45 layers") != std::string::npos);
+    CHECK(r.out.find("genus 2") != std::string::npos);
+    stacks[k++] = test::parse_cli_ascii(slurp(out));
+  }
+  // The lowest layer starts at the surface's lowest point: the critical minimum on the
+  // paper's route, the combinatorial surface's lowest vertex (within its 0.75 h grid
+  // cell, 0.68 mm here) on the other; every layer has the double torus's contours.
+  REQUIRE(stacks[0].size() == stacks[1].size());
+  CHECK(std::abs(stacks[0].front().z - stacks[1].front().z) < 0.68);
+  for (std::size_t i = 0; i < stacks[1].size(); ++i)
+    CHECK(stacks[1][i].polylines.size() == stacks[0][i].polylines.size());
 }
 
 TEST_CASE("slice --no-bias-correction keeps the MLS zero set", "[cli][slice]") {
