@@ -237,17 +237,16 @@ void split_layer(const std::vector<FdmLayerInput>& layers, const SolidMask& mask
 }
 
 // With ensure_vertical_shell_thickness: each layer's solid part by the vertical shells rule,
-// from the islands' infill areas.
+// from the islands' infill areas, each layer with the solid infill spacing of its own height.
 std::vector<ExPolygons> shell_solids(const std::vector<FdmLayerInput>& layers,
                                      const std::vector<std::vector<IslandPlan>>& plans, const FdmToolpathSettings& s) {
   std::vector<ShellLayer> shell(layers.size());
   for (std::size_t k = 0; k < layers.size(); ++k) {
     shell[k].region = layers[k].region;
+    shell[k].spacing = bead_spacing(s.extrusion_width, layers[k].height);
     for (const IslandPlan& p : plans[k]) shell[k].fill.insert(shell[k].fill.end(), p.centre.begin(), p.centre.end());
   }
-  const double height = layers.empty() ? 0.2 : layers.back().height;
-  return vertical_shells(shell, s.top_solid_layers, s.bottom_solid_layers, s.extrusion_width,
-                         bead_spacing(s.extrusion_width, height));
+  return vertical_shells(shell, s.top_solid_layers, s.bottom_solid_layers, s.extrusion_width);
 }
 
 // The part of each island's solid infill bridged over the sparse infill of the layers below.

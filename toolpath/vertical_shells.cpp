@@ -30,13 +30,15 @@ ExPolygons exposed(const std::vector<ShellLayer>& layers, int k, bool up, double
 
 // The new solid part of layer k's internal infill `internal` from its neighbours.
 ExPolygons shell_of(const std::vector<ShellLayer>& layers, const ExPolygons& internal, int k, int top, int bottom,
-                    double width, double spacing) {
+                    double width) {
   const int n = static_cast<int>(layers.size());
-  const double reach = kShellSpacings * spacing;
+  const double reach = kShellSpacings * layers[static_cast<std::size_t>(k)].spacing;
   ExPolygons holes = layers[static_cast<std::size_t>(k)].fill, surfaces;
+  // A neighbour's surface reaches by its own spacing (PrusaSlicer grows it once, per layer).
   auto visit = [&](int j, bool up) {
-    holes = intersection(holes, layers[static_cast<std::size_t>(j)].fill);
-    surfaces = united(surfaces, offset(exposed(layers, j, up, width), reach, JoinType::Miter));
+    const ShellLayer& l = layers[static_cast<std::size_t>(j)];
+    holes = intersection(holes, l.fill);
+    surfaces = united(surfaces, offset(exposed(layers, j, up, width), kShellSpacings * l.spacing, JoinType::Miter));
   };
   for (int j = k + 1; j < n && j < k + top; ++j) visit(j, true);
   for (int j = k - 1; j >= 0 && j > k - bottom; --j) visit(j, false);
@@ -49,8 +51,7 @@ ExPolygons shell_of(const std::vector<ShellLayer>& layers, const ExPolygons& int
 
 }  // namespace
 
-std::vector<ExPolygons> vertical_shells(const std::vector<ShellLayer>& layers, int top, int bottom, double width,
-                                        double spacing) {
+std::vector<ExPolygons> vertical_shells(const std::vector<ShellLayer>& layers, int top, int bottom, double width) {
   const int n = static_cast<int>(layers.size());
   std::vector<ExPolygons> out(layers.size());
   for (int k = 0; k < n; ++k) {
@@ -61,7 +62,7 @@ std::vector<ExPolygons> vertical_shells(const std::vector<ShellLayer>& layers, i
     if (bottom > 0) own = united(own, exposed(layers, k, false, width));
     const ExPolygons mine = intersection(l.fill, own);
     const ExPolygons internal = difference(l.fill, mine);
-    out[static_cast<std::size_t>(k)] = united(mine, shell_of(layers, internal, k, top, bottom, width, spacing));
+    out[static_cast<std::size_t>(k)] = united(mine, shell_of(layers, internal, k, top, bottom, width));
   }
   return out;
 }

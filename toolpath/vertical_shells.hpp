@@ -8,20 +8,22 @@
 namespace mlslice {
 
 struct ShellLayer {
-  ExPolygons region;  // the layer's region (mm)
-  ExPolygons fill;    // its infill area, inside the perimeters (mm)
+  ExPolygons region;     // the layer's region (mm)
+  ExPolygons fill;       // its infill area, inside the perimeters (mm)
+  double spacing = 0.4;  // its solid infill's bead spacing (mm): from its own layer height
 };
 
 // For each layer (bottom first), the part of its infill area to print solid:
 // - its own exposed top and bottom (R_k − R_{k±1}, opened by a tenth of `width` as
 //   PrusaSlicer's surface detection opens them), as the solid layers have them;
 // - the exposed tops of the next `top` − 1 layers and the exposed bottoms of the previous
-//   `bottom` − 1, each grown by 1.05 `spacing` (mm, the solid infill's);
+//   `bottom` − 1, each grown by 1.05 times that layer's own `spacing`;
 // - what of its infill area is not infill on every one of those layers as well (there a
 //   neighbour's perimeters lie over or under it: the shell is thin).
 // The last two are opened (narrower than 1.05 `spacing` dropped) and grown by 0.3 × 1.05
-// `spacing` into the infill area, as PrusaSlicer does. top or bottom 0 leaves that side out.
-std::vector<ExPolygons> vertical_shells(const std::vector<ShellLayer>& layers, int top, int bottom, double width,
-                                        double spacing);
+// `spacing` into the infill area, with layer k's own spacing, as PrusaSlicer does (each
+// layer's solid infill flow: a first layer or a variable layer height has its own).
+// top or bottom 0 leaves that side out.
+std::vector<ExPolygons> vertical_shells(const std::vector<ShellLayer>& layers, int top, int bottom, double width);
 
 }  // namespace mlslice

@@ -190,6 +190,30 @@ TEST_CASE(
   CHECK(role_length(off[8], PathRole::SolidInfill) > 1.5 * role_length(layers[8], PathRole::SolidInfill));
 }
 
+TEST_CASE("ensure vertical shell thickness: each layer's shells follow its own height and not the last layer's",
+          "[toolpath][fdm][shells]") {
+  // The cone, once with every layer 0.3 mm and once with a last layer of 0.05 mm. The
+  // shells of a layer more than the solid layers below the top see neither the last
+  // layer's region nor its height: they come out the same.
+  const int n = 20;
+  const double h = 0.3, dr = 0.4;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.15;
+  s.ensure_vertical_shell_thickness = true;
+  std::vector<FdmLayerInput> thin_top = cone(n, h, dr);
+  thin_top.back().height = 0.05;
+  thin_top.back().z = thin_top[thin_top.size() - 2].z + 0.05;
+  const auto plain = plan_fdm_toolpaths(cone(n, h, dr), s);
+  const auto varied = plan_fdm_toolpaths(thin_top, s);
+  for (int k = 0; k < n - s.top_solid_layers - 1; ++k) {
+    CAPTURE(k);
+    const std::size_t i = static_cast<std::size_t>(k);
+    CHECK(role_length(varied[i], PathRole::SolidInfill) == Approx(role_length(plain[i], PathRole::SolidInfill)));
+    CHECK(role_length(varied[i], PathRole::InternalInfill) == Approx(role_length(plain[i], PathRole::InternalInfill)));
+  }
+}
+
 TEST_CASE("ensure vertical shell thickness: a box is solid in its top and bottom layers only",
           "[toolpath][fdm][shells]") {
   const ExPolygons ring{{square(90, 90, 20), {reversed(square(97, 97, 6))}}};
