@@ -5,6 +5,7 @@
 
 #include "toolpath/infill.hpp"
 #include "toolpath/polygon_ops.hpp"
+#include "toolpath/solid_layers.hpp"
 
 namespace mlslice {
 
@@ -12,8 +13,6 @@ namespace {
 
 // PrusaSlicer's BRIDGE_EXTRA_SPACING: the air between neighbouring round threads.
 constexpr double kBridgeExtraSpacing = 0.05;
-// PrusaSlicer's opening of the bottom surfaces: a tenth of the extrusion width.
-constexpr double kOverAirOpening = 0.1;
 // The narrowest part of an external bridge inside the infill area, in extrusion widths.
 constexpr double kMinBridgeWidth = 1.0;
 // PrusaSlicer's bridge_over_infill: spans narrower than twice three bridge widths are not bridged.
@@ -38,7 +37,7 @@ BridgeFlow bridge_flow(const BridgeSettings& s, double extrusion_width, double b
 }
 
 ExPolygons over_air(const ExPolygons& region, const ExPolygons& below, double extrusion_width) {
-  return opening(difference(region, below), kOverAirOpening * extrusion_width);
+  return exposed_surface(region, below, extrusion_width);
 }
 
 std::vector<ExternalBridge> external_bridges(const ExPolygons& fill, const ExPolygons& air, double extrusion_width) {

@@ -39,7 +39,9 @@ BridgeFlow bridge_flow(const BridgeSettings& s, double extrusion_width, double b
 // supported infill around it.
 constexpr double kBridgeAnchorMargin = 3.0;
 
-// The part of a layer's region over air: R_k − R_{k−1}, opened by extrusion_width / 10.
+// The part of a layer's region over air: its bottom surface (solid_layers.hpp's
+// exposed_surface of the region over the layer below's), R_k − R_{k−1} opened by
+// extrusion_width / 10.
 ExPolygons over_air(const ExPolygons& region, const ExPolygons& below, double extrusion_width);
 
 // An island's external bridges: `air` (over_air of its layer) within the island's infill

@@ -13,6 +13,9 @@ constexpr double kNarrowShellWidths = 3.0;
 // leaves no sliver along a wide part's edge to be taken for a narrow part (PrusaSlicer's
 // ClipperSafetyOffset, for the same reason).
 constexpr double kOpeningSafety = 1e-4;  // mm
+// PrusaSlicer's opening of the top and bottom surfaces in detect_surfaces_type, in
+// extrusion widths (its external perimeter width / 10: "collapse very narrow parts").
+constexpr double kSurfaceOpening = 0.1;
 
 }  // namespace
 
@@ -42,6 +45,10 @@ std::vector<SolidMask> solid_masks(const std::vector<ExPolygons>& regions, int t
         top > 0 ? (k + 1 < n ? difference(r, regions[static_cast<std::size_t>(k + 1)]) : r) : ExPolygons{};
   }
   return out;
+}
+
+ExPolygons exposed_surface(const ExPolygons& region, const ExPolygons& neighbour, double width) {
+  return opening(difference(region, neighbour), kSurfaceOpening * width);
 }
 
 ExPolygons widen_narrow_solid(const ExPolygons& solid, const ExPolygons& fill_area, double width) {

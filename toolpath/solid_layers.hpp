@@ -14,6 +14,13 @@ struct SolidMask {
 // regions[k]: layer k's region (bottom first). Past the last (first) layer counts as empty.
 std::vector<SolidMask> solid_masks(const std::vector<ExPolygons>& regions, int top, int bottom);
 
+// A layer's exposed surface as PrusaSlicer's detect_surfaces_type finds it: what of its
+// `region` the `neighbour` layer's region (the one above for a top surface, below for a
+// bottom one) does not cover, opened by a tenth of the extrusion width `width` (mm) so that
+// the slivers the contours' wobble leaves between two layers are not taken for surfaces.
+// Used for the bottoms over air (bridges) and the surfaces of the vertical shells.
+ExPolygons exposed_surface(const ExPolygons& region, const ExPolygons& neighbour, double width);
+
 // A layer's solid infill (`solid`, within its infill area `fill_area`, both in mm) with every
 // part too narrow to fill well widened into the infill area, as PrusaSlicer's horizontal
 // shells do: a part narrower than 2 × 3 solid widths (`width`, mm) grows by 3 widths, then is

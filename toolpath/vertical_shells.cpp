@@ -1,6 +1,7 @@
 #include "toolpath/vertical_shells.hpp"
 
 #include "toolpath/polygon_ops.hpp"
+#include "toolpath/solid_layers.hpp"
 
 namespace mlslice {
 
@@ -12,8 +13,6 @@ constexpr double kShellSpacings = 1.05;
 // PrusaSlicer's opening of the new solid parts: shrunk by half the spacing above, grown back
 // by 0.8 of it, so that the solid infill overlaps the sparse infill next to it.
 constexpr double kShellShrink = 0.5, kShellGrow = 0.8;
-// PrusaSlicer's opening of top and bottom surfaces, in extrusion widths (detect_surfaces_type).
-constexpr double kSurfaceOpening = 0.1;
 
 ExPolygons united(ExPolygons a, const ExPolygons& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -25,7 +24,7 @@ ExPolygons exposed(const std::vector<ShellLayer>& layers, int k, bool up, double
   const int n = static_cast<int>(layers.size()), j = up ? k + 1 : k - 1;
   const ExPolygons& r = layers[static_cast<std::size_t>(k)].region;
   if (j < 0 || j >= n) return r;
-  return opening(difference(r, layers[static_cast<std::size_t>(j)].region), kSurfaceOpening * width);
+  return exposed_surface(r, layers[static_cast<std::size_t>(j)].region, width);
 }
 
 // The new solid part of layer k's internal infill `internal` from its neighbours.

@@ -49,3 +49,13 @@ TEST_CASE("a thin solid band along a wall is widened into the infill area", "[to
   CHECK(area(widen_narrow_solid(both, fill, w)) == Approx(400 - inside * inside + 100).margin(1e-3));
   CHECK(widen_narrow_solid({}, fill, w).empty());
 }
+
+TEST_CASE("an exposed surface drops the slivers narrower than a fifth of a width", "[toolpath][solid]") {
+  const double w = 0.45;
+  const ExPolygons layer{{square(0, 0, 20), {}}};
+  // The layer above 0.05 mm smaller all round (a contour's wobble): no top surface.
+  CHECK(exposed_surface(layer, {{square(0.05, 0.05, 19.9), {}}}, w).empty());
+  // Half of it above: the other half is the top surface, whole.
+  CHECK(area(exposed_surface(layer, {{test::rectangle(0, 0, 10, 20), {}}}, w)) == Approx(200.0).margin(1e-6));
+  CHECK(area(exposed_surface(layer, {}, w)) == Approx(400.0).margin(1e-6));
+}
