@@ -41,14 +41,27 @@ ExPolygons difference(const ExPolygons& a, const ExPolygons& b) {
   return execute(ctDifference, detail::to_paths(a), detail::to_paths(b), pftNonZero);
 }
 
-ExPolygons offset(const ExPolygons& regions, double delta, JoinType join, double arc_tolerance) {
+namespace {
+
+ExPolygons clipper_offset(const ExPolygons& regions, double delta, ClipperLib::JoinType jt, double miter_limit,
+                          double arc_tolerance) {
   if (regions.empty()) return {};
-  const ClipperLib::JoinType jt = join == JoinType::Round ? jtRound : join == JoinType::Miter ? jtMiter : jtSquare;
-  ClipperOffset co(3.0, arc_tolerance * kClipperScale);
+  ClipperOffset co(miter_limit, arc_tolerance * kClipperScale);
   co.AddPaths(detail::to_paths(regions), jt, etClosedPolygon);
   PolyTree tree;
   co.Execute(tree, delta * kClipperScale);
   return detail::to_expolygons(tree);
+}
+
+}  // namespace
+
+ExPolygons offset(const ExPolygons& regions, double delta, JoinType join, double arc_tolerance) {
+  const ClipperLib::JoinType jt = join == JoinType::Round ? jtRound : join == JoinType::Miter ? jtMiter : jtSquare;
+  return clipper_offset(regions, delta, jt, kDefaultMiterLimit, arc_tolerance);
+}
+
+ExPolygons offset_miter(const ExPolygons& regions, double delta, double miter_limit) {
+  return clipper_offset(regions, delta, jtMiter, miter_limit, 0.0);  // (no arcs: no arc tolerance)
 }
 
 ExPolygons opening(const ExPolygons& regions, double d) {

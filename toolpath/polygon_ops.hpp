@@ -14,10 +14,18 @@ ExPolygons union_regions(const ExPolygons& a);
 ExPolygons intersection(const ExPolygons& a, const ExPolygons& b);
 ExPolygons difference(const ExPolygons& a, const ExPolygons& b);
 
+// PrusaSlicer's default miter limit (ClipperUtils.hpp's DefaultMiterLimit): a mitred
+// corner is cut off at this many |delta| from its vertex.
+constexpr double kDefaultMiterLimit = 3.0;
+
 // Offset by delta mm (< 0 inward). Round joins are approximated to `arc_tolerance` mm
-// (the area error of a rounded corner is below arc_tolerance times its arc length).
+// (the area error of a rounded corner is below arc_tolerance times its arc length); mitred
+// ones are cut at kDefaultMiterLimit.
 ExPolygons offset(const ExPolygons& regions, double delta, JoinType join = JoinType::Miter,
                   double arc_tolerance = 0.005);
+
+// Offset by delta mm with mitred corners cut at `miter_limit` × |delta| from the vertex.
+ExPolygons offset_miter(const ExPolygons& regions, double delta, double miter_limit);
 
 // Opening (offset -d then +d): removes every part narrower than 2d.
 ExPolygons opening(const ExPolygons& regions, double d);

@@ -15,7 +15,14 @@ constexpr double kNarrowShellWidths = 3.0;
 constexpr double kOpeningSafety = 1e-4;  // mm
 // PrusaSlicer's opening of the top and bottom surfaces in detect_surfaces_type, in
 // extrusion widths (its external perimeter width / 10: "collapse very narrow parts").
+// PrusaSlicer 2.5 opens them with opening_ex's default join and limit, jtMiter at
+// DefaultMiterLimit 3 (ClipperUtils.hpp), so offset()'s mitred joins match it; its limit 5
+// is for the horizontal shells' opening only (kNarrowShellMiterLimit).
 constexpr double kSurfaceOpening = 0.1;
+// PrusaSlicer's miter limit in discover_horizontal_shells' opening: "a higher miterLimit
+// here to handle areas with acute angles", whose corners the default limit would cut off
+// and grow again on every further layer.
+constexpr double kNarrowShellMiterLimit = 5.0;
 
 }  // namespace
 
@@ -54,7 +61,8 @@ ExPolygons exposed_surface(const ExPolygons& region, const ExPolygons& neighbour
 ExPolygons widen_narrow_solid(const ExPolygons& solid, const ExPolygons& fill_area, double width) {
   if (solid.empty()) return solid;
   const double margin = kNarrowShellWidths * width;
-  const ExPolygons wide = offset(offset(solid, -margin, JoinType::Miter), margin + kOpeningSafety, JoinType::Miter);
+  const ExPolygons wide = offset_miter(offset_miter(solid, -margin, kNarrowShellMiterLimit), margin + kOpeningSafety,
+                                       kNarrowShellMiterLimit);
   const ExPolygons narrow = difference(solid, wide);
   if (narrow.empty()) return solid;
   ExPolygons both = solid;

@@ -1,6 +1,7 @@
 #include "toolpath/solid_layers.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "support/polygons.hpp"
 #include "toolpath/polygon_ops.hpp"
@@ -58,4 +59,15 @@ TEST_CASE("an exposed surface drops the slivers narrower than a fifth of a width
   // Half of it above: the other half is the top surface, whole.
   CHECK(area(exposed_surface(layer, {{test::rectangle(0, 0, 10, 20), {}}}, w)) == Approx(200.0).margin(1e-6));
   CHECK(area(exposed_surface(layer, {}, w)) == Approx(400.0).margin(1e-6));
+}
+
+TEST_CASE("a wide solid part with an acute corner keeps its corner (PrusaSlicer's miter limit 5)",
+          "[toolpath][solid]") {
+  // A 30 degree wedge, 30 mm long: the opening moves its tip in by margin / sin 15° = 3.9
+  // margins and grows it back; at the default limit 3 the tip would be cut off and taken
+  // for a narrow part (then grown into the infill area), at PrusaSlicer's 5 it is restored.
+  const double w = 0.45, half = 30 * std::tan(15 * M_PI / 180);
+  const ExPolygons wedge{{{{50, 20}, {50 + half, 50}, {50 - half, 50}}, {}}};
+  const ExPolygons fill{{square(0, 0, 100), {}}};
+  CHECK(area(widen_narrow_solid(wedge, fill, w)) == Approx(area(wedge)).epsilon(1e-4));
 }
