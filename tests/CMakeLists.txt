@@ -69,6 +69,7 @@ add_executable(mlslice_toolpath_tests
   toolpath/polygon_ops_test.cpp
   toolpath/seam_test.cpp
   toolpath/solid_layers_test.cpp
+  toolpath/vertical_shells_test.cpp
 )
 target_link_libraries(mlslice_toolpath_tests PRIVATE mlslice_toolpath mlslice_test_main)
 catch_discover_tests(mlslice_toolpath_tests TEST_PREFIX "toolpath: " EXTRA_ARGS ${catch_warnings})

@@ -7,11 +7,14 @@
 namespace mlslice {
 
 struct SolidMask {
-  ExPolygons top_surface;  // exposed from above: R_k − R_{k+1} (printed as top solid infill)
-  ExPolygons solid;        // every part within the solid layers, the top surface included
+  ExPolygons top_surface;  // exposed from above: R_k − R_{k+1}, mm (printed as top solid infill)
+  ExPolygons solid;        // every part within the solid layers, the top surface included, mm
 };
 
-// regions[k]: layer k's region (bottom first). Past the last (first) layer counts as empty.
+// Input: regions[k], layer k's region (mm, bottom first); `top` and `bottom`, the solid
+// layer counts (0 or more; 0 leaves that side out, and top 0 leaves every top_surface
+// empty). Past the last (first) layer counts as empty. Output: one mask per layer,
+// result.size() == regions.size(), result[k] inside regions[k] (empty for an empty layer).
 std::vector<SolidMask> solid_masks(const std::vector<ExPolygons>& regions, int top, int bottom);
 
 // A layer's exposed surface as PrusaSlicer's detect_surfaces_type finds it: what of its

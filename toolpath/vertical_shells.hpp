@@ -13,7 +13,11 @@ struct ShellLayer {
   double spacing = 0.4;  // its solid infill's bead spacing (mm): from its own layer height
 };
 
-// For each layer (bottom first), the part of its infill area to print solid:
+// Input: `layers` bottom first (regions and infill areas in mm, spacings in mm); `top` and
+// `bottom`, the solid layer counts (0 or more); `width`, the extrusion width (mm).
+// Output: one entry per layer, result.size() == layers.size() (empty input: empty output),
+// result[k] the part of layer k's infill area to print solid (mm, inside layers[k].fill;
+// empty where nothing is solid or the layer has no infill area):
 // - its own exposed top and bottom (R_k − R_{k±1}, opened by a tenth of `width` as
 //   PrusaSlicer's surface detection opens them), as the solid layers have them;
 // - the exposed tops of the next `top` − 1 layers and the exposed bottoms of the previous
@@ -23,7 +27,8 @@ struct ShellLayer {
 // The last two are opened (narrower than 1.05 `spacing` dropped) and grown by 0.3 × 1.05
 // `spacing` into the infill area, with layer k's own spacing, as PrusaSlicer does (each
 // layer's solid infill flow: a first layer or a variable layer height has its own).
-// top or bottom 0 leaves that side out.
+// top or bottom 0 leaves that side out (0 and 0: nothing solid, the part's ends included);
+// 1 leaves only the layer's own exposed surface on that side.
 std::vector<ExPolygons> vertical_shells(const std::vector<ShellLayer>& layers, int top, int bottom, double width);
 
 }  // namespace mlslice

@@ -71,3 +71,18 @@ TEST_CASE("a wide solid part with an acute corner keeps its corner (PrusaSlicer'
   const ExPolygons fill{{square(0, 0, 100), {}}};
   CHECK(area(widen_narrow_solid(wedge, fill, w)) == Approx(area(wedge)).epsilon(1e-4));
 }
+
+TEST_CASE("solid masks with 0 or 1 top and bottom solid layers", "[toolpath][solid]") {
+  const std::vector<ExPolygons> box(5, ExPolygons{{square(0, 0, 10), {}}});
+  const auto none = solid_masks(box, 0, 0);
+  REQUIRE(none.size() == box.size());
+  for (const SolidMask& m : none) CHECK((m.solid.empty() && m.top_surface.empty()));
+  const auto one = solid_masks(box, 1, 1);
+  REQUIRE(one.size() == box.size());
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    CAPTURE(k);
+    CHECK(area(one[k].solid) == Approx(k == 0 || k == 4 ? 100.0 : 0.0).margin(1e-9));
+    CHECK(area(one[k].top_surface) == Approx(k == 4 ? 100.0 : 0.0).margin(1e-9));
+  }
+  CHECK(solid_masks({}, 3, 3).empty());
+}
