@@ -79,10 +79,24 @@ IslandPlan start_island(const ExPolygon& island, const FdmToolpathSettings& s, d
   return plan;
 }
 
+// The solid layers' part of an island's infill area `rest` (`solid` within it, the top
+// `top` taken out) as the horizontal shells leave it: a hollow part's thin shares of the
+// neighbours' surfaces dropped (the layer's own bottom `own_bottom` kept), then the thin
+// bands along a slope widened. PrusaSlicer skips both with ensure_vertical_shell_thickness.
+ExPolygons horizontal_shells(const ExPolygons& rest, const ExPolygons& solid, const ExPolygons& top,
+                             const ExPolygons& own_bottom, const FdmToolpathSettings& s) {
+  const double w = s.extrusion_width;
+  ExPolygons out = difference(intersection(rest, solid), top);
+  if (s.ensure_vertical_shell_thickness || out.empty()) return out;
+  if (s.fill_density <= 0.0) out = drop_thin_shells(out, own_bottom, w);
+  return widen_narrow_solid(out, top.empty() ? rest : difference(rest, top), w);
+}
+
 // An island's infill area split into external bridges, top solid, solid (where `solid`, the
-// layer's solid part) and sparse infill.
+// layer's solid part) and sparse infill. `own_bottom`: the layer's bottom surface.
 void split_island(IslandPlan& plan, const SolidMask& mask, const ExPolygons& solid, const ExPolygons& air,
-                  const ExPolygons& below, int layer, const FdmToolpathSettings& s, double height) {
+                  const ExPolygons& below, const ExPolygons& own_bottom, int layer, const FdmToolpathSettings& s,
+                  double height) {
   const double w = s.extrusion_width, sp = bead_spacing(w, height);
   const ExPolygons& centre = plan.centre;
   if (centre.empty()) return;
@@ -94,12 +108,7 @@ void split_island(IslandPlan& plan, const SolidMask& mask, const ExPolygons& sol
   // A bridge has priority over a top surface (PrusaSlicer's: a one-layer slab is a bridge).
   const ExPolygons rest = bridged.empty() ? centre : difference(centre, bridged);
   plan.top = intersection(rest, offset(mask.top_surface, w, JoinType::Miter));
-  plan.solid = difference(intersection(rest, solid), plan.top);
-  // The solid layers' thin bands along a slope widened (PrusaSlicer's horizontal shells, which
-  // it skips with ensure_vertical_shell_thickness); a hollow part (no sparse infill) keeps its
-  // shells as they are (PrusaSlicer drops thin ones there).
-  if (!s.ensure_vertical_shell_thickness && s.fill_density > 0.0 && !plan.solid.empty())
-    plan.solid = widen_narrow_solid(plan.solid, plan.top.empty() ? rest : difference(rest, plan.top), w);
+  plan.solid = horizontal_shells(rest, solid, plan.top, own_bottom, s);
   plan.sparse = difference(difference(rest, plan.top), plan.solid);
 }
 
@@ -233,7 +242,13 @@ void split_layer(const std::vector<FdmLayerInput>& layers, const SolidMask& mask
   const ExPolygons none;
   const ExPolygons& below = k > 0 ? layers[k - 1].region : none;
   const ExPolygons air = k > 0 && s.bridges.enabled ? over_air(region, below, s.extrusion_width) : ExPolygons{};
-  for (IslandPlan& plan : plans) split_island(plan, mask, solid, air, below, static_cast<int>(k), s, layers[k].height);
+  // The layer's own bottom surface, which a hollow part's shells keep whole.
+  const bool hollow = s.fill_density <= 0.0 && !s.ensure_vertical_shell_thickness;
+  const ExPolygons own_bottom = !hollow  ? ExPolygons{}
+                                : k == 0 ? region
+                                         : exposed_surface(region, below, s.extrusion_width);
+  for (IslandPlan& plan : plans)
+    split_island(plan, mask, solid, air, below, own_bottom, static_cast<int>(k), s, layers[k].height);
 }
 
 // With ensure_vertical_shell_thickness: each layer's solid part by the vertical shells rule,

@@ -58,6 +58,18 @@ ExPolygons exposed_surface(const ExPolygons& region, const ExPolygons& neighbour
   return opening(difference(region, neighbour), kSurfaceOpening * width);
 }
 
+ExPolygons drop_thin_shells(const ExPolygons& solid, const ExPolygons& own, double width) {
+  const ExPolygons shares = difference(solid, own);
+  if (shares.empty()) return solid;
+  // Opened by one width with the horizontal shells' miter limit, as PrusaSlicer opens them.
+  ExPolygons kept = offset_miter(offset_miter(shares, -width, kNarrowShellMiterLimit), width + kOpeningSafety,
+                                 kNarrowShellMiterLimit);
+  kept = intersection(kept, shares);
+  const ExPolygons mine = intersection(solid, own);
+  kept.insert(kept.end(), mine.begin(), mine.end());
+  return union_regions(kept);
+}
+
 ExPolygons widen_narrow_solid(const ExPolygons& solid, const ExPolygons& fill_area, double width) {
   if (solid.empty()) return solid;
   const double margin = kNarrowShellWidths * width;

@@ -31,4 +31,11 @@ ExPolygons exposed_surface(const ExPolygons& region, const ExPolygons& neighbour
 // sliver of the infill area; this makes it a band of about 3 lines. Wide parts are unchanged.
 ExPolygons widen_narrow_solid(const ExPolygons& solid, const ExPolygons& fill_area, double width);
 
+// A hollow part's solid infill (0 % infill density) as PrusaSlicer 2.5's
+// discover_horizontal_shells keeps it: what a layer takes from a neighbour's top or bottom
+// surface is dropped where narrower than 2 extrusion widths (`width`, mm: "probably just
+// crossing a sloping wall and it's not wanted in a hollow print"); the layer's own bottom
+// surface `own` (mm) is kept whole. `solid` in mm; the result is inside it.
+ExPolygons drop_thin_shells(const ExPolygons& solid, const ExPolygons& own, double width);
+
 }  // namespace mlslice

@@ -149,6 +149,35 @@ TEST_CASE("a cone's solid layers lie along its sloped wall as a band about 3 lin
   }
 }
 
+TEST_CASE("a hollow part (0 % infill) drops the thin shells along a slope and keeps the wide ones", "[toolpath][fdm]") {
+  // The cone at 0 %: the solid layers' band along its wall is about 0.3 mm past the
+  // perimeters, narrower than 2 widths: no solid infill between the bottom and top layers
+  // (at 15 % the band is widened instead).
+  const int n = 20;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.0;
+  const auto hollow = plan_fdm_toolpaths(cone(n, 0.3, 0.4), s);
+  for (int k = s.bottom_solid_layers; k < n - s.top_solid_layers; ++k) {
+    CAPTURE(k);
+    CHECK(role_length(hollow[static_cast<std::size_t>(k)], PathRole::SolidInfill) == 0.0);
+    CHECK(role_length(hollow[static_cast<std::size_t>(k)], PathRole::InternalInfill) == 0.0);
+  }
+  CHECK(role_length(hollow[0], PathRole::SolidInfill) > 0.0);  // the bottom layers stay solid
+  s.fill_density = 0.15;
+  CHECK(role_length(plan_fdm_toolpaths(cone(n, 0.3, 0.4), s)[8], PathRole::SolidInfill) > 0.0);
+  // A 20 mm square under a 10 mm one: the ledge's 5 mm wide share is kept on the layers
+  // under it (the lowest one bridged over the empty interior).
+  s.fill_density = 0.0;
+  std::vector<FdmLayerInput> step;
+  for (int k = 0; k < 20; ++k)
+    step.push_back({0.3 * (k + 1), 0.3, {{k < 10 ? square(90, 90, 20) : square(95, 95, 10), {}}}, {}});
+  const auto ledge = plan_fdm_toolpaths(step, s);
+  CHECK(role_length(ledge[7], PathRole::BridgeInfill) > 0.0);
+  CHECK(role_length(ledge[8], PathRole::SolidInfill) * bead_spacing(s.extrusion_width, 0.3) > 0.8 * (400 - 100));
+  CHECK(role_length(ledge[5], PathRole::SolidInfill) == 0.0);
+}
+
 TEST_CASE(
     "ensure vertical shell thickness: solid infill along a cone's wall as wide as the slope leaves the shell thin",
     "[toolpath][fdm][shells]") {

@@ -86,3 +86,15 @@ TEST_CASE("solid masks with 0 or 1 top and bottom solid layers", "[toolpath][sol
   }
   CHECK(solid_masks({}, 3, 3).empty());
 }
+
+TEST_CASE("a hollow part's thin shells are dropped and its own bottom kept", "[toolpath][solid]") {
+  const double w = 0.45;
+  // A 0.6 mm band (narrower than 2 widths) and a 5 mm block: the band goes, the block stays.
+  const ExPolygons band{{test::rectangle(0, 0, 20, 0.6), {}}}, block{{test::rectangle(0, 5, 20, 5), {}}};
+  ExPolygons both = band;
+  both.push_back(block.front());
+  CHECK(area(drop_thin_shells(both, {}, w)) == Approx(100.0).margin(1e-3));
+  // The same band as the layer's own bottom surface is kept.
+  CHECK(area(drop_thin_shells(both, band, w)) == Approx(112.0).margin(1e-3));
+  CHECK(drop_thin_shells({}, band, w).empty());
+}
