@@ -361,6 +361,16 @@ void close_object(Planner& p, const GcodeSettings& g, int object) {
   }
 }
 
+// The height of a path's bead: a round thread (a thick bridge) is as tall as it is wide,
+// every other bead is the layer's height (PrusaSlicer's bridging flow: height = diameter).
+double path_height(const ExtrusionPath& path, double layer_height) {
+  return path.round_bead ? path.width : layer_height;
+}
+
+// What separates two heights in `;HEIGHT:`: PrusaSlicer writes the tag where the path's
+// height changes by more than its EPSILON.
+constexpr double kHeightTolerance = 1e-4;  // mm
+
 // A template's lines as text lines of the program.
 void template_lines(Planner& p, const std::string& text) {
   std::istringstream in(text);
@@ -389,6 +399,7 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
     p.fan_line(0);
     int object = -1;
     bool bridging = false;  // inside a run of bridge paths (the bridge fan on)
+    double height = l.height;  // the last ;HEIGHT: written
     for (const ExtrusionPath& path : l.paths) {
       if (path.points.size() < 2) continue;
       const bool bridge = path.role == PathRole::BridgeInfill;
@@ -404,6 +415,12 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
       }
       p.text(";TYPE:" + std::string(to_string(path.role)));
       p.text(";WIDTH:" + num(path.width, 3));
+      // A viewer reads each path's height from the last ;HEIGHT: (a thick bridge's thread
+      // is taller than the layer): written where it changes, and back after it.
+      if (std::abs(path_height(path, l.height) - height) > kHeightTolerance) {
+        height = path_height(path, l.height);
+        p.text(";HEIGHT:" + num(height, 3));
+      }
       const double epm = path_extrusion_per_mm(path, l.height, g.filament_diameter, g.extrusion_multiplier);
       const double role = role_speed(path.role, g);
       // PrusaSlicer's first_layer_speed: in mm/s every first-layer extrusion's, whatever its

@@ -288,3 +288,40 @@ TEST_CASE("bridges: no bridge fan command where the layer's fan is as fast", "[g
   write_gcode(none, loop_and_bridge(), g);
   CHECK(none.str().find("M106") == std::string::npos);
 }
+
+TEST_CASE("thick bridges: the thread's diameter as ;HEIGHT: on their paths and the layer's again after them",
+          "[gcode]") {
+  GcodeSettings g;
+  std::ostringstream out;
+  write_gcode(out, loop_and_bridge(), g);
+  // Read back as a viewer does: each extruding move has the last ;HEIGHT: and ;TYPE: before it.
+  std::istringstream in(out.str());
+  std::string type;
+  double height = 0;
+  int bridge_moves = 0, other_moves = 0, tags = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(";TYPE:", 0) == 0) type = line.substr(6);
+    if (line.rfind(";HEIGHT:", 0) == 0) height = std::stod(line.substr(8)), ++tags;
+    if (line.rfind("G1 X", 0) != 0 || line.find(" E") == std::string::npos || type.empty()) continue;
+    CAPTURE(line, type);
+    if (type == "Bridge infill") {
+      CHECK(height == Approx(0.4));  // the round thread's diameter
+      ++bridge_moves;
+    } else {
+      CHECK(height == Approx(0.2));  // the layer's
+      ++other_moves;
+    }
+  }
+  CHECK(bridge_moves == 3);
+  CHECK(other_moves == 4 + 4 + 1);
+  CHECK(tags == 2 + 2);  // one per layer, then the bridge's and back for the solid line
+  // Thin bridges (flat beads) keep the layer's height: no extra tag.
+  std::vector<PrintLayer> flat = loop_and_bridge();
+  for (ExtrusionPath& p : flat[1].paths) p.round_bead = false;
+  std::ostringstream thin;
+  write_gcode(thin, flat, g);
+  std::size_t count = 0;
+  for (std::size_t at = thin.str().find(";HEIGHT:"); at != std::string::npos; at = thin.str().find(";HEIGHT:", at + 1))
+    ++count;
+  CHECK(count == 2);
+}
