@@ -89,7 +89,16 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "degrees: the direction of every bridge's lines (0: the best anchored, found per bridge; 180 for 0°)")(
       "thick-bridges", po::value(&t.bridges.thick)->default_value(true)->implicit_value(true),
       "bridges as round threads of the nozzle's diameter (PrusaSlicer's; 0: flat beads of the extrusion width)")(
-      "gcode-flavor", po::value(&o.gcode_flavor)->default_value("marlin"), "marlin, reprap or klipper")(
+      "default-acceleration", po::value(&g.default_acceleration)->default_value(0.0),
+      "mm/s²: M204 after each feature's own and for travels (0: no M204 at all)")(
+      "perimeter-acceleration", po::value(&g.perimeter_acceleration)->default_value(0.0),
+      "mm/s², perimeters (0: the default)")("infill-acceleration",
+                                            po::value(&g.infill_acceleration)->default_value(0.0),
+                                            "mm/s², infill of every kind (0: the default)")(
+      "bridge-acceleration", po::value(&g.bridge_acceleration)->default_value(0.0), "mm/s², bridges (0: the default)")(
+      "first-layer-acceleration", po::value(&g.first_layer_acceleration)->default_value(0.0),
+      "mm/s², everything on the first layer (0: by feature)")(
+      "gcode-flavor", po::value(&o.gcode_flavor)->default_value("marlin"), "marlin, marlin2, reprap or klipper")(
       "use-relative-e-distances", po::bool_switch(&g.relative_e), "M83 relative E")(
       "start-gcode", po::value(&o.start_gcode_file), "start template file ({temperature} ...)")(
       "end-gcode", po::value(&o.end_gcode_file), "end template file")(
@@ -165,6 +174,18 @@ void resolve_bridges(FdmOptions& o) {
     throw InputError("--bridge-angle: expected 0 (automatic) or a direction of more than 0 degrees, got " +
                      shortest(b.angle_deg));
   b.nozzle_diameter = o.gcode.nozzle_diameter;
+}
+
+// PrusaSlicer's per-feature accelerations: 0 (not set) or more mm/s² each.
+void check_accelerations(const GcodeSettings& g) {
+  const std::pair<const char*, double> given[] = {{"default-acceleration", g.default_acceleration},
+                                                  {"perimeter-acceleration", g.perimeter_acceleration},
+                                                  {"infill-acceleration", g.infill_acceleration},
+                                                  {"bridge-acceleration", g.bridge_acceleration},
+                                                  {"first-layer-acceleration", g.first_layer_acceleration}};
+  for (const auto& [name, value] : given)
+    if (!(value >= 0 && std::isfinite(value)))
+      throw InputError(std::string("--") + name + ": expected 0 (unchanged) or more mm/s², got " + shortest(value));
 }
 
 // The fan's settings: --min-fan-speed and --max-fan-speed default to --fan-speed, which
@@ -263,6 +284,7 @@ void finish_fdm_options(FdmOptions& o, double layer_height) {
   require_positive("extrusion-multiplier", g.extrusion_multiplier);
   resolve_speeds(o);
   resolve_bridges(o);
+  check_accelerations(g);
   for (double s : {g.travel_speed, g.perimeter_speed, g.external_perimeter_speed, g.infill_speed, g.solid_infill_speed,
                    g.top_solid_infill_speed, g.first_layer_speed, g.retract_speed})
     if (!(s > 0)) throw InputError("speeds must be positive (mm/s), got " + std::to_string(s));

@@ -62,7 +62,10 @@ double move_acceleration(const PlannedMove& m, const AxisValues& d, double lengt
   const double limit = kind == MoveKind::Extrude  ? l.max_acceleration_extruding
                        : kind == MoveKind::Travel ? l.max_acceleration_travel
                                                   : l.max_acceleration_retracting;
-  double a = m.acceleration > 0 ? std::min(m.acceleration, limit) : limit;
+  const double in_force = kind == MoveKind::Extrude  ? m.acceleration
+                          : kind == MoveKind::Travel ? m.travel_acceleration
+                                                     : 0;
+  double a = in_force > 0 ? std::min(in_force, limit) : limit;
   const AxisValues axis_max = max_accelerations(l);
   for (std::size_t i = 0; i < kAxes; ++i)
     if (a * std::abs(d[i]) / length > axis_max[i]) a = axis_max[i];

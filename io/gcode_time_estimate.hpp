@@ -39,8 +39,10 @@
 // previous one) by M1, G92 without E, a tool change and a pause / colour change; split the
 // sequence there. G4 (dwell), M109 / M190 (wait for temperature), G80 and M400 add NO time
 // in PrusaSlicer (it has no handlers for them), so they are not moves here. G28 counts as a
-// move to 0 on the named axes (all if none). M204 S<a> (Marlin legacy) sets the print and
-// travel acceleration; pass it per move in PlannedMove::acceleration.
+// move to 0 on the named axes (all if none). M204 sets the accelerations in force, as
+// PrusaSlicer reads it: S<a> (Marlin legacy, Klipper) the print and the travel one, P<a>
+// the print one only, T<a> the travel one; pass them per move in PlannedMove::acceleration
+// and travel_acceleration (a retraction keeps the retracting limit: mlslice writes no R).
 #include <vector>
 
 namespace mlslice {
@@ -58,9 +60,11 @@ struct MachineLimits {
 struct PlannedMove {
   double dx = 0, dy = 0, dz = 0, de = 0;  // mm (de: filament; < 0 retracting)
   double feedrate = 0;                    // requested, mm/s (G1 F / 60)
-  // The acceleration in force (M204), mm/s²; 0: the limit of the move's kind. Capped at
-  // that limit either way, as M204 is.
-  double acceleration = 0;
+  // The accelerations in force (M204), mm/s²; 0: the limit of the move's kind.
+  // `acceleration` times an extruding move (or a wipe), `travel_acceleration` a travel; a
+  // retraction or unretraction runs at the retracting limit. Capped at the kind's limit
+  // either way, as PrusaSlicer caps M204's values.
+  double acceleration = 0, travel_acceleration = 0;
   // Inside PrusaSlicer's ;WIPE_START ... ;WIPE_END: timed with the extruding acceleration
   // although de < 0 (PrusaSlicer does so).
   bool wipe = false;

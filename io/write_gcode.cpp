@@ -19,16 +19,19 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 GcodeFlavor parse_gcode_flavor(const std::string& name) {
-  if (name == "marlin" || name == "marlin2") return GcodeFlavor::Marlin;
+  if (name == "marlin") return GcodeFlavor::Marlin;
+  if (name == "marlin2") return GcodeFlavor::Marlin2;
   if (name == "reprap" || name == "reprapfirmware") return GcodeFlavor::RepRap;
   if (name == "klipper") return GcodeFlavor::Klipper;
-  throw std::invalid_argument("unknown G-code flavor '" + name + "', expected marlin, reprap or klipper");
+  throw std::invalid_argument("unknown G-code flavor '" + name + "', expected marlin, marlin2, reprap or klipper");
 }
 
 const char* to_string(GcodeFlavor f) {
   switch (f) {
     case GcodeFlavor::Marlin:
       return "marlin";
+    case GcodeFlavor::Marlin2:
+      return "marlin2";
     case GcodeFlavor::RepRap:
       return "reprap";
     case GcodeFlavor::Klipper:
@@ -139,6 +142,8 @@ struct Line {
   // A fan line where a run of bridge paths starts (+1: the bridge fan) or ends (-1: back to
   // the layer's fan); 0: the layer's own fan line.
   int bridge_fan = 0;
+  // An M204 line: the print and travel accelerations it sets, mm/s² (0: left as they are).
+  double print_acceleration = 0, travel_acceleration = 0;
 };
 
 // Lays the print out as lines: travels with retraction and lift, extrusions, layer
@@ -209,6 +214,19 @@ class Planner {
     lines_.push_back(l);
   }
 
+  // M204 with `a` mm/s² (rounded as PrusaSlicer rounds) where it differs from the last one.
+  void acceleration(double a) {
+    const long v = static_cast<long>(std::floor(a + 0.5));
+    if (v <= 0 || v == acceleration_) return;
+    acceleration_ = v;
+    const bool print_only = g_.flavor == GcodeFlavor::Marlin2 || g_.flavor == GcodeFlavor::RepRap;
+    Line l;
+    l.text = (print_only ? "M204 P" : "M204 S") + std::to_string(v);
+    l.print_acceleration = static_cast<double>(v);
+    l.travel_acceleration = print_only ? 0.0 : static_cast<double>(v);
+    lines_.push_back(l);
+  }
+
   void set_position(const Eigen::Vector2d& p) { pos_ = p; }
   double filament() const { return filament_; }
   std::vector<Line>& lines() { return lines_; }
@@ -234,15 +252,25 @@ class Planner {
   std::vector<Line> lines_;
   Eigen::Vector2d pos_{0, 0};
   double z_ = 0.0, filament_ = 0.0;
+  long acceleration_ = 0;  // the last M204's, mm/s² (0: none yet)
 };
 
-// The moves of lines [begin, end) as the time model takes them, from `from`.
+// The accelerations the M204 lines so far have set, mm/s² (0: the machine's limits).
+struct AccelerationsInForce {
+  double print = 0, travel = 0;
+};
+
+// The moves of lines [begin, end) as the time model takes them, from `from`, with the
+// accelerations in force (updated by the M204 lines among them).
 std::vector<PlannedMove> planned_moves(const std::vector<Line>& lines, std::size_t begin, std::size_t end,
-                                       Eigen::Vector3d& from) {
+                                       Eigen::Vector3d& from, AccelerationsInForce& in_force) {
   std::vector<PlannedMove> moves;
   for (std::size_t i = begin; i < end; ++i) {
     const Line& l = lines[i];
+    if (l.print_acceleration > 0) in_force.print = l.print_acceleration;
+    if (l.travel_acceleration > 0) in_force.travel = l.travel_acceleration;
     PlannedMove m;
+    m.acceleration = in_force.print, m.travel_acceleration = in_force.travel;
     if (l.move) {
       m.dx = l.to.x() - from.x(), m.dy = l.to.y() - from.y(), m.dz = l.to.z() - from.z();
       m.de = l.de;
@@ -259,9 +287,10 @@ std::vector<PlannedMove> planned_moves(const std::vector<Line>& lines, std::size
 std::vector<double> time_lines(std::vector<Line>& lines, const std::vector<std::size_t>& bounds,
                                const GcodeSettings& g, const Eigen::Vector3d& start, std::size_t& slowed) {
   Eigen::Vector3d from = start;  // where the start template is taken to leave the nozzle
-  std::vector<PlannedMove> all = planned_moves(lines, 0, bounds.front(), from);
+  AccelerationsInForce in_force;  // (the templates' own M204s are not read: they are not timed)
+  std::vector<PlannedMove> all = planned_moves(lines, 0, bounds.front(), from, in_force);
   for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
-    std::vector<PlannedMove> layer = planned_moves(lines, bounds[k], bounds[k + 1], from);
+    std::vector<PlannedMove> layer = planned_moves(lines, bounds[k], bounds[k + 1], from, in_force);
     std::vector<bool> extrusion(layer.size());
     for (std::size_t i = 0; i < layer.size(); ++i) extrusion[i] = lines[bounds[k] + i].extrusion;
     const std::vector<PlannedMove> before = layer;
@@ -274,7 +303,7 @@ std::vector<double> time_lines(std::vector<Line>& lines, const std::vector<std::
     slowed += any;
     all.insert(all.end(), layer.begin(), layer.end());
   }
-  const std::vector<PlannedMove> tail = planned_moves(lines, bounds.back(), lines.size(), from);
+  const std::vector<PlannedMove> tail = planned_moves(lines, bounds.back(), lines.size(), from, in_force);
   all.insert(all.end(), tail.begin(), tail.end());
   return estimate_move_times(all, g.limits);  // the whole print planned at once: junctions between layers too
 }
@@ -371,6 +400,21 @@ double path_height(const ExtrusionPath& path, double layer_height) {
 // height changes by more than its EPSILON.
 constexpr double kHeightTolerance = 1e-4;  // mm
 
+// A path's acceleration in PrusaSlicer 2.5's order (GCode::_extrude): the first layer's,
+// the perimeters', the bridges', the infill's (solid, top and bridges too), each where not 0,
+// else the default (the skirt's too). mm/s².
+double path_acceleration(PathRole role, bool first_layer, const GcodeSettings& g) {
+  const bool perimeter = role == PathRole::ExternalPerimeter || role == PathRole::Perimeter;
+  const bool bridge = role == PathRole::BridgeInfill;
+  const bool infill =
+      bridge || role == PathRole::InternalInfill || role == PathRole::SolidInfill || role == PathRole::TopSolidInfill;
+  if (first_layer && g.first_layer_acceleration > 0) return g.first_layer_acceleration;
+  if (perimeter && g.perimeter_acceleration > 0) return g.perimeter_acceleration;
+  if (bridge && g.bridge_acceleration > 0) return g.bridge_acceleration;
+  if (infill && g.infill_acceleration > 0) return g.infill_acceleration;
+  return g.default_acceleration;
+}
+
 // A template's lines as text lines of the program.
 void template_lines(Planner& p, const std::string& text) {
   std::istringstream in(text);
@@ -429,11 +473,15 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
                            : g.first_layer_speed_fraction > 0 ? g.first_layer_speed_fraction * role
                                                               : g.first_layer_speed;
       p.travel(path.points.front(), path.travel_leaves_part);
+      // PrusaSlicer sets the feature's acceleration after the travel and the default again
+      // after the path (Planner::acceleration writes only changes; 0 writes nothing).
+      if (g.default_acceleration > 0) p.acceleration(path_acceleration(path.role, k == 0, g));
       // The bridge fan from the first bridge path's start (after the travel, as PrusaSlicer).
       if (bridge && !bridging) p.fan_line(+1);
       bridging = bridge;
       for (std::size_t i = 1; i < path.points.size(); ++i) p.extrude_to(path.points[i], epm, speed, !bridge);
       if (path.closed) p.extrude_to(path.points.front(), epm, speed, !bridge);
+      p.acceleration(g.default_acceleration);
     }
     if (bridging) p.fan_line(-1);
     if (object >= 0) close_object(p, g, object);

@@ -15,7 +15,9 @@
 
 namespace mlslice {
 
-enum class GcodeFlavor { Marlin, RepRap, Klipper };
+// Marlin: PrusaSlicer's "marlin" (legacy: M204 S sets the print and travel acceleration);
+// Marlin2: its "marlin2" (M204 P for the print one, as for RepRap).
+enum class GcodeFlavor { Marlin, Marlin2, RepRap, Klipper };
 GcodeFlavor parse_gcode_flavor(const std::string& name);  // throws std::invalid_argument
 const char* to_string(GcodeFlavor f);
 
@@ -44,6 +46,14 @@ struct GcodeSettings {
   // (PrusaSlicer's first_layer_speed as a percentage, "it will scale the default speeds").
   double first_layer_speed_fraction = 0.0;
   FanSettings fan;  // the part-cooling fan per layer (io/gcode_fan.hpp)
+  // PrusaSlicer 2.5's per-feature accelerations, mm/s² (0: not set). With
+  // default_acceleration > 0: M204 before every extrusion path with its feature's (the
+  // first layer's, else the perimeters', the bridges', the infill's where not 0, else the
+  // default) and the default again after the path, each only where it changes, so that
+  // travels run at the default; M204 S for marlin and klipper, M204 P (the print one only,
+  // travels keep theirs) for marlin2 and reprap. default_acceleration 0: no M204 at all.
+  double default_acceleration = 0, perimeter_acceleration = 0, infill_acceleration = 0;
+  double bridge_acceleration = 0, first_layer_acceleration = 0;
   double first_layer_height = 0.2, layer_height = 0.2, nozzle_diameter = 0.4;
   double bed_x = 200.0, bed_y = 200.0;  // for the park move and placeholders
   std::string start_gcode, end_gcode;   // templates; empty: the defaults below

@@ -171,7 +171,8 @@ TEST_CASE("G-code bad input: each a one-line error naming the cause, no file wri
        "error: unknown fill pattern 'honeycomb', expected rectilinear, grid, concentric, gyroid or cubic (an option "
        "on the command line overrides a profile's)\n"},
       {{"--gcode-flavor", "sailfish"},
-       "error: unknown G-code flavor 'sailfish', expected marlin, reprap or klipper (an option on the command line "
+       "error: unknown G-code flavor 'sailfish', expected marlin, marlin2, reprap or klipper (an option on the command "
+       "line "
        "overrides a profile's)\n"},
       {{"--seam-position", "spiral"},
        "error: unknown seam position 'spiral', expected aligned, nearest, rear or random (an option on the command "
@@ -364,7 +365,7 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
   const std::string head =
-      "warning: 151 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+      "warning: 146 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
       "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
   const std::string g = slurp(d.file("b.gcode"));
@@ -384,6 +385,10 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   CHECK(g.find("avoid_crossing_perimeters") == std::string::npos);
   CHECK(g.find("; slowdown-below-layer-time = 15\n") != std::string::npos);
   CHECK(g.find("; fill-pattern = rectilinear\n") != std::string::npos);
+  // Its accelerations take effect: default 1000, perimeters and the first layer 800.
+  CHECK(g.find("; default-acceleration = 1000\n") != std::string::npos);
+  CHECK(g.find("\nM204 S800\n") != std::string::npos);
+  CHECK(g.find("\nM204 S1000\n") != std::string::npos);
 }
 
 TEST_CASE("a profile's post_process is never run, and a typo gets the nearest key", "[cli][gcode][profile][bad]") {
@@ -705,4 +710,110 @@ TEST_CASE("a profile's bridge settings take effect, bad ones are one-line errors
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("x.gcode"), "--load", d.file("q.ini")});
   CHECK(r.err ==
         "error: " + d.file("q.ini") + ":1: bridge_speed = 50%: a percentage is not taken here, expected a number\n");
+}
+
+namespace {
+
+// The footer's "estimated printing time (normal mode) = 1h 2m 3s" in seconds (-1: none).
+double estimated_seconds(const std::string& gcode) {
+  const std::string key = "; estimated printing time (normal mode) = ";
+  const std::size_t at = gcode.find(key);
+  if (at == std::string::npos) return -1;
+  std::istringstream in(gcode.substr(at + key.size(), gcode.find('\n', at) - at - key.size()));
+  double total = 0;
+  for (std::string word; in >> word;) {
+    const double v = std::stod(word.substr(0, word.size() - 1));
+    const char unit = word.back();
+    total += unit == 'd' ? 86400 * v : unit == 'h' ? 3600 * v : unit == 'm' ? 60 * v : v;
+  }
+  return total;
+}
+
+// The M204 value in force before the first extruding move after each `;TYPE:` line, by type
+// and layer ("Perimeter@2"); 0 where none was written yet.
+std::map<std::string, long> accelerations_by_type(const std::string& gcode) {
+  std::map<std::string, long> out;
+  std::istringstream in(gcode);
+  long in_force = 0;
+  int layer = 0;
+  std::string type;
+  for (std::string line; std::getline(in, line);) {
+    if (line == ";LAYER_CHANGE") ++layer;
+    if (line.rfind("M204 ", 0) == 0) in_force = std::stol(line.substr(6));
+    if (line.rfind(";TYPE:", 0) == 0) type = line.substr(6);
+    const bool extrudes = line.rfind("G1 X", 0) == 0 && line.find(" E") != std::string::npos;
+    if (extrudes && !type.empty()) {
+      out.emplace(type + "@" + std::to_string(layer), in_force);
+      type.clear();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("per-feature accelerations: from a profile, M204 per feature and the default after, in the estimate",
+          "[cli][gcode][acceleration][profile]") {
+  TempDir d;
+  REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
+  spit(d.file("p.ini"),
+       "default_acceleration = 1000\nperimeter_acceleration = 800\ninfill_acceleration = 1400\n"
+       "bridge_acceleration = 500\nfirst_layer_acceleration = 600\n");
+  auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.gcode"), "--load", d.file("p.ini")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("acceleration") == std::string::npos);  // none of them ignored
+  const std::string g = slurp(d.file("b.gcode"));
+  const auto acc = accelerations_by_type(g);
+  CHECK(acc.at("Skirt@1") == 600);  // everything on the first layer
+  CHECK(acc.at("External perimeter@1") == 600);
+  CHECK(acc.at("External perimeter@5") == 800);
+  CHECK(acc.at("Perimeter@5") == 800);
+  CHECK(acc.at("Internal infill@5") == 1400);
+  CHECK(acc.at("Solid infill@2") == 1400);
+  bool bridged = false;
+  for (const auto& [key, value] : acc) {
+    if (key.rfind("Bridge infill@", 0) != 0) continue;
+    CHECK(value == 500);
+    bridged = true;
+  }
+  CHECK(bridged);
+  // Marlin legacy: M204 S; the default again after each path (travels run at it).
+  CHECK(g.find("\nM204 S1000\n") != std::string::npos);
+  CHECK(g.find("\nM204 P") == std::string::npos);
+  // Marlin 2 and RepRap: M204 P (the travel acceleration left as it is).
+  r = run_mlslice(
+      {"slice", d.file("b.ply"), "-o", d.file("m2.gcode"), "--load", d.file("p.ini"), "--gcode-flavor", "marlin2"});
+  REQUIRE(r.status == 0);
+  const std::string m2 = slurp(d.file("m2.gcode"));
+  CHECK(m2.find("\nM204 P800\n") != std::string::npos);
+  CHECK(m2.find("\nM204 S") == std::string::npos);
+  // Without them (PrusaSlicer's default 0): no M204; lower accelerations take longer.
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("none.gcode")});
+  REQUIRE(r.status == 0);
+  const std::string none = slurp(d.file("none.gcode"));
+  CHECK(none.find("M204") == std::string::npos);
+  r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("slow.gcode"), "--default-acceleration", "300"});
+  REQUIRE(r.status == 0);
+  const std::string slow = slurp(d.file("slow.gcode"));
+  CHECK(slow.find("\nM204 S300\n") != std::string::npos);
+  CHECK(estimated_seconds(slow) > estimated_seconds(none));
+  CHECK(estimated_seconds(g) > estimated_seconds(none));  // 500-1400 under the 1500 limit
+  CHECK(estimated_seconds(slow) > estimated_seconds(g));
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--bridge-acceleration", "-5"}, "error: --bridge-acceleration: expected 0 (unchanged) or more mm/s², got -5\n"},
+      {{"--default-acceleration", "fast"},
+       "error: the argument ('fast') for option '--default-acceleration' is invalid\n"},
+      {{"--first-layer-acceleration", "nan"},
+       "error: --first-layer-acceleration: expected 0 (unchanged) or more mm/s², got nan\n"},
+  };
+  for (const auto& [args, error] : cases) {
+    std::vector<std::string> a = {"slice", d.file("b.ply"), "-o", d.file("x.gcode")};
+    a.insert(a.end(), args.begin(), args.end());
+    const auto bad = run_mlslice(a);
+    CAPTURE(args);
+    CHECK(bad.status != 0);
+    CHECK(bad.err == error);
+    CHECK(!std::filesystem::exists(d.file("x.gcode")));
+  }
 }

@@ -129,3 +129,21 @@ TEST_CASE("Zero-length moves cost nothing and do not break a junction", "[gcode-
   // A move without a feed rate takes 0 s too, as in PrusaSlicer.
   CHECK(estimate_move_times({move(10, 0, 0, 0, 0)}, mk3s)[0] == 0);
 }
+
+TEST_CASE("M204's accelerations: the print one times extrusions, the travel one travels, retractions neither",
+          "[gcode-time]") {
+  MachineLimits l;  // extruding, retracting, travel 1250; X, Y 1000
+  PlannedMove extrude = move(10, 0, 0, 0.5, 50), travel = move(10, 0, 0, 0, 50), retract = move(0, 0, 0, -1, 35);
+  for (PlannedMove* m : {&extrude, &travel, &retract}) m->acceleration = 500, m->travel_acceleration = 700;
+  CHECK(plan_moves({extrude}, l)[0].acceleration == 500);
+  CHECK(plan_moves({travel}, l)[0].acceleration == 700);
+  CHECK(plan_moves({retract}, l)[0].acceleration == 1250);
+  // Above the kind's limit: capped at it (then at the axis limit), as PrusaSlicer caps M204.
+  extrude.acceleration = 5000;
+  CHECK(plan_moves({extrude}, l)[0].acceleration == 1000);
+  // A lower acceleration takes longer.
+  extrude.acceleration = 300;
+  const double slow = estimate_move_times({extrude}, l)[0];
+  extrude.acceleration = 0;  // the limit
+  CHECK(slow > estimate_move_times({extrude}, l)[0]);
+}

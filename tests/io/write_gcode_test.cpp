@@ -123,7 +123,7 @@ TEST_CASE("flavors: klipper reports layers, marlin progress", "[gcode]") {
   CHECK(m.str().find("M73 P50") != std::string::npos);
   CHECK(parse_gcode_flavor("reprap") == GcodeFlavor::RepRap);
   CHECK_THROWS_WITH(parse_gcode_flavor("sailfish"),
-                    "unknown G-code flavor 'sailfish', expected marlin, reprap or klipper");
+                    "unknown G-code flavor 'sailfish', expected marlin, marlin2, reprap or klipper");
 }
 
 namespace {
