@@ -32,7 +32,10 @@ struct BridgeFill {
 // An island's perimeters and its infill areas by kind (the first pass).
 struct IslandPlan {
   Perimeters per;
-  ExPolygons centre;  // the infill area: the inner boundary grown by the overlap
+  // The infill's boundary: the perimeters' inner boundary grown by the overlap (PrusaSlicer's
+  // fill_expolygons, which its shells are found in; the lines' edges reach it).
+  ExPolygons boundary;
+  ExPolygons centre;  // the infill area: the boundary shrunk by half a spacing (the lines' centres)
   ExPolygons sparse, solid, top;
   std::vector<BridgeFill> bridges;  // external: over air
 };
@@ -75,14 +78,18 @@ IslandPlan start_island(const ExPolygon& island, const FdmToolpathSettings& s, d
   const double w = s.extrusion_width, sp = bead_spacing(w, height);
   IslandPlan plan;
   plan.per = make_perimeters(ExPolygons{island}, s.perimeters, w, sp);
-  if (!plan.per.inner.empty()) plan.centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
+  if (plan.per.inner.empty()) return plan;
+  plan.boundary = offset(plan.per.inner, s.infill_overlap * sp, JoinType::Miter);
+  plan.centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
   return plan;
 }
 
-// The solid layers' part of an island's infill area `rest` (`solid` within it, the top
+// The solid layers' part of an island's infill boundary `rest` (`solid` within it, the top
 // `top` taken out) as the horizontal shells leave it: a hollow part's thin shares of the
 // neighbours' surfaces dropped (the layer's own bottom `own_bottom` kept), then the thin
 // bands along a slope widened. PrusaSlicer skips both with ensure_vertical_shell_thickness.
+// Found in the boundary, not the lines' area, as PrusaSlicer finds them in its
+// fill_expolygons: a share there only half a spacing wide is widened into a band.
 ExPolygons horizontal_shells(const ExPolygons& rest, const ExPolygons& solid, const ExPolygons& top,
                              const ExPolygons& own_bottom, const FdmToolpathSettings& s) {
   const double w = s.extrusion_width;
@@ -107,8 +114,12 @@ void split_island(IslandPlan& plan, const SolidMask& mask, const ExPolygons& sol
   }
   // A bridge has priority over a top surface (PrusaSlicer's: a one-layer slab is a bridge).
   const ExPolygons rest = bridged.empty() ? centre : difference(centre, bridged);
-  plan.top = intersection(rest, offset(mask.top_surface, w, JoinType::Miter));
-  plan.solid = horizontal_shells(rest, solid, plan.top, own_bottom, s);
+  const ExPolygons rest_boundary = bridged.empty() ? plan.boundary : difference(plan.boundary, bridged);
+  const ExPolygons top_area = offset(mask.top_surface, w, JoinType::Miter);
+  plan.top = intersection(rest, top_area);
+  plan.solid = difference(
+      intersection(horizontal_shells(rest_boundary, solid, intersection(rest_boundary, top_area), own_bottom, s), rest),
+      plan.top);
   plan.sparse = difference(difference(rest, plan.top), plan.solid);
 }
 

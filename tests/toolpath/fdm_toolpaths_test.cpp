@@ -178,6 +178,33 @@ TEST_CASE("a hollow part (0 % infill) drops the thin shells along a slope and ke
   CHECK(role_length(ledge[5], PathRole::SolidInfill) == 0.0);
 }
 
+TEST_CASE("a slope whose solid layers reach only the infill's boundary still gets the widened band",
+          "[toolpath][fdm]") {
+  // A cone falling 0.27 mm a layer: the top solid layers reach 3 x 0.27 = 0.81 mm in from a
+  // layer's contour, past the infill's boundary (0.71 mm in: the perimeters' inner edge
+  // grown by the overlap, PrusaSlicer's fill_expolygons) but not as far as its lines'
+  // centres (half a spacing further in). PrusaSlicer finds the share in the boundary and
+  // widens it by 3 widths: a band from the lines' edge to 0.81 + 3 widths in.
+  const int n = 24;
+  const double h = 0.3, dr = 0.27;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.15;
+  const auto layers = plan_fdm_toolpaths(cone(n, h, dr), s);
+  const double w = s.extrusion_width, sp = bead_spacing(w, h);
+  const double inner_edge = 0.5 * w + (s.perimeters - 0.5) * sp;
+  const double lines = inner_edge + 0.5 * sp - s.infill_overlap * sp;  // where the lines' centres end
+  for (int k = s.bottom_solid_layers; k < n - s.top_solid_layers; ++k) {
+    CAPTURE(k);
+    const double r = 12 - dr * k;
+    const double outer = r - lines, inner = r - s.top_solid_layers * dr - 3 * w;
+    const double band = M_PI * (outer * outer - inner * inner);
+    const double solid = role_length(layers[static_cast<std::size_t>(k)], PathRole::SolidInfill) * sp;
+    CHECK(solid > 0.7 * band);
+    CHECK(solid < 1.4 * band);
+  }
+}
+
 TEST_CASE(
     "ensure vertical shell thickness: solid infill along a cone's wall as wide as the slope leaves the shell thin",
     "[toolpath][fdm][shells]") {
