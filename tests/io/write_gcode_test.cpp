@@ -289,7 +289,7 @@ TEST_CASE("bridges: no bridge fan command where the layer's fan is as fast", "[g
   CHECK(none.str().find("M106") == std::string::npos);
 }
 
-TEST_CASE("thick bridges: the thread's diameter as ;HEIGHT: on their paths and the layer's again after them",
+TEST_CASE("thick bridges: the thread's diameter as the HEIGHT comment on their paths and the layer's again after them",
           "[gcode]") {
   GcodeSettings g;
   std::ostringstream out;
