@@ -32,7 +32,10 @@ struct BridgeFill {
 // An island's perimeters and its infill areas by kind (the first pass).
 struct IslandPlan {
   Perimeters per;
-  ExPolygons centre;  // the infill area: the inner boundary grown by the overlap
+  // The infill's boundary: the perimeters' inner boundary grown by the overlap (PrusaSlicer's
+  // fill_expolygons, which its shells are found in; the lines' edges reach it).
+  ExPolygons boundary;
+  ExPolygons centre;  // the infill area: the boundary shrunk by half a spacing (the lines' centres)
   ExPolygons sparse, solid, top;
   std::vector<BridgeFill> bridges;  // external: over air
 };
@@ -75,14 +78,32 @@ IslandPlan start_island(const ExPolygon& island, const FdmToolpathSettings& s, d
   const double w = s.extrusion_width, sp = bead_spacing(w, height);
   IslandPlan plan;
   plan.per = make_perimeters(ExPolygons{island}, s.perimeters, w, sp);
-  if (!plan.per.inner.empty()) plan.centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
+  if (plan.per.inner.empty()) return plan;
+  plan.boundary = offset(plan.per.inner, s.infill_overlap * sp, JoinType::Miter);
+  plan.centre = offset(plan.per.inner, -0.5 * sp + s.infill_overlap * sp, JoinType::Miter);
   return plan;
 }
 
+// The solid layers' part of an island's infill boundary `rest` (`solid` within it, the top
+// `top` taken out) as the horizontal shells leave it: a hollow part's thin shares of the
+// neighbours' surfaces dropped (the layer's own bottom `own_bottom` kept), then the thin
+// bands along a slope widened. PrusaSlicer skips both with ensure_vertical_shell_thickness.
+// Found in the boundary, not the lines' area, as PrusaSlicer finds them in its
+// fill_expolygons: a share there only half a spacing wide is widened into a band.
+ExPolygons horizontal_shells(const ExPolygons& rest, const ExPolygons& solid, const ExPolygons& top,
+                             const ExPolygons& own_bottom, const FdmToolpathSettings& s) {
+  const double w = s.extrusion_width;
+  ExPolygons out = difference(intersection(rest, solid), top);
+  if (s.ensure_vertical_shell_thickness || out.empty()) return out;
+  if (s.fill_density <= 0.0) out = drop_thin_shells(out, own_bottom, w);
+  return widen_narrow_solid(out, top.empty() ? rest : difference(rest, top), w);
+}
+
 // An island's infill area split into external bridges, top solid, solid (where `solid`, the
-// layer's solid part) and sparse infill.
+// layer's solid part) and sparse infill. `own_bottom`: the layer's bottom surface.
 void split_island(IslandPlan& plan, const SolidMask& mask, const ExPolygons& solid, const ExPolygons& air,
-                  const ExPolygons& below, int layer, const FdmToolpathSettings& s, double height) {
+                  const ExPolygons& below, const ExPolygons& own_bottom, int layer, const FdmToolpathSettings& s,
+                  double height) {
   const double w = s.extrusion_width, sp = bead_spacing(w, height);
   const ExPolygons& centre = plan.centre;
   if (centre.empty()) return;
@@ -93,13 +114,12 @@ void split_island(IslandPlan& plan, const SolidMask& mask, const ExPolygons& sol
   }
   // A bridge has priority over a top surface (PrusaSlicer's: a one-layer slab is a bridge).
   const ExPolygons rest = bridged.empty() ? centre : difference(centre, bridged);
-  plan.top = intersection(rest, offset(mask.top_surface, w, JoinType::Miter));
-  plan.solid = difference(intersection(rest, solid), plan.top);
-  // The solid layers' thin bands along a slope widened (PrusaSlicer's horizontal shells, which
-  // it skips with ensure_vertical_shell_thickness); a hollow part (no sparse infill) keeps its
-  // shells as they are (PrusaSlicer drops thin ones there).
-  if (!s.ensure_vertical_shell_thickness && s.fill_density > 0.0 && !plan.solid.empty())
-    plan.solid = widen_narrow_solid(plan.solid, plan.top.empty() ? rest : difference(rest, plan.top), w);
+  const ExPolygons rest_boundary = bridged.empty() ? plan.boundary : difference(plan.boundary, bridged);
+  const ExPolygons top_area = offset(mask.top_surface, w, JoinType::Miter);
+  plan.top = intersection(rest, top_area);
+  plan.solid = difference(
+      intersection(horizontal_shells(rest_boundary, solid, intersection(rest_boundary, top_area), own_bottom, s), rest),
+      plan.top);
   plan.sparse = difference(difference(rest, plan.top), plan.solid);
 }
 
@@ -233,21 +253,26 @@ void split_layer(const std::vector<FdmLayerInput>& layers, const SolidMask& mask
   const ExPolygons none;
   const ExPolygons& below = k > 0 ? layers[k - 1].region : none;
   const ExPolygons air = k > 0 && s.bridges.enabled ? over_air(region, below, s.extrusion_width) : ExPolygons{};
-  for (IslandPlan& plan : plans) split_island(plan, mask, solid, air, below, static_cast<int>(k), s, layers[k].height);
+  // The layer's own bottom surface, which a hollow part's shells keep whole.
+  const bool hollow = s.fill_density <= 0.0 && !s.ensure_vertical_shell_thickness;
+  const ExPolygons own_bottom = !hollow  ? ExPolygons{}
+                                : k == 0 ? region
+                                         : exposed_surface(region, below, s.extrusion_width);
+  for (IslandPlan& plan : plans)
+    split_island(plan, mask, solid, air, below, own_bottom, static_cast<int>(k), s, layers[k].height);
 }
 
 // With ensure_vertical_shell_thickness: each layer's solid part by the vertical shells rule,
-// from the islands' infill areas.
+// from the islands' infill areas, each layer with the solid infill spacing of its own height.
 std::vector<ExPolygons> shell_solids(const std::vector<FdmLayerInput>& layers,
                                      const std::vector<std::vector<IslandPlan>>& plans, const FdmToolpathSettings& s) {
   std::vector<ShellLayer> shell(layers.size());
   for (std::size_t k = 0; k < layers.size(); ++k) {
     shell[k].region = layers[k].region;
+    shell[k].spacing = bead_spacing(s.extrusion_width, layers[k].height);
     for (const IslandPlan& p : plans[k]) shell[k].fill.insert(shell[k].fill.end(), p.centre.begin(), p.centre.end());
   }
-  const double height = layers.empty() ? 0.2 : layers.back().height;
-  return vertical_shells(shell, s.top_solid_layers, s.bottom_solid_layers, s.extrusion_width,
-                         bead_spacing(s.extrusion_width, height));
+  return vertical_shells(shell, s.top_solid_layers, s.bottom_solid_layers, s.extrusion_width);
 }
 
 // The part of each island's solid infill bridged over the sparse infill of the layers below.

@@ -149,6 +149,62 @@ TEST_CASE("a cone's solid layers lie along its sloped wall as a band about 3 lin
   }
 }
 
+TEST_CASE("a hollow part (0 % infill) drops the thin shells along a slope and keeps the wide ones", "[toolpath][fdm]") {
+  // The cone at 0 %: the solid layers' band along its wall is about 0.3 mm past the
+  // perimeters, narrower than 2 widths: no solid infill between the bottom and top layers
+  // (at 15 % the band is widened instead).
+  const int n = 20;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.0;
+  const auto hollow = plan_fdm_toolpaths(cone(n, 0.3, 0.4), s);
+  for (int k = s.bottom_solid_layers; k < n - s.top_solid_layers; ++k) {
+    CAPTURE(k);
+    CHECK(role_length(hollow[static_cast<std::size_t>(k)], PathRole::SolidInfill) == 0.0);
+    CHECK(role_length(hollow[static_cast<std::size_t>(k)], PathRole::InternalInfill) == 0.0);
+  }
+  CHECK(role_length(hollow[0], PathRole::SolidInfill) > 0.0);  // the bottom layers stay solid
+  s.fill_density = 0.15;
+  CHECK(role_length(plan_fdm_toolpaths(cone(n, 0.3, 0.4), s)[8], PathRole::SolidInfill) > 0.0);
+  // A 20 mm square under a 10 mm one: the ledge's 5 mm wide share is kept on the layers
+  // under it (the lowest one bridged over the empty interior).
+  s.fill_density = 0.0;
+  std::vector<FdmLayerInput> step;
+  for (int k = 0; k < 20; ++k)
+    step.push_back({0.3 * (k + 1), 0.3, {{k < 10 ? square(90, 90, 20) : square(95, 95, 10), {}}}, {}});
+  const auto ledge = plan_fdm_toolpaths(step, s);
+  CHECK(role_length(ledge[7], PathRole::BridgeInfill) > 0.0);
+  CHECK(role_length(ledge[8], PathRole::SolidInfill) * bead_spacing(s.extrusion_width, 0.3) > 0.8 * (400 - 100));
+  CHECK(role_length(ledge[5], PathRole::SolidInfill) == 0.0);
+}
+
+TEST_CASE("a slope whose solid layers reach only the infill's boundary still gets the widened band",
+          "[toolpath][fdm]") {
+  // A cone falling 0.27 mm a layer: the top solid layers reach 3 x 0.27 = 0.81 mm in from a
+  // layer's contour, past the infill's boundary (0.71 mm in: the perimeters' inner edge
+  // grown by the overlap, PrusaSlicer's fill_expolygons) but not as far as its lines'
+  // centres (half a spacing further in). PrusaSlicer finds the share in the boundary and
+  // widens it by 3 widths: a band from the lines' edge to 0.81 + 3 widths in.
+  const int n = 24;
+  const double h = 0.3, dr = 0.27;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.15;
+  const auto layers = plan_fdm_toolpaths(cone(n, h, dr), s);
+  const double w = s.extrusion_width, sp = bead_spacing(w, h);
+  const double inner_edge = 0.5 * w + (s.perimeters - 0.5) * sp;
+  const double lines = inner_edge + 0.5 * sp - s.infill_overlap * sp;  // where the lines' centres end
+  for (int k = s.bottom_solid_layers; k < n - s.top_solid_layers; ++k) {
+    CAPTURE(k);
+    const double r = 12 - dr * k;
+    const double outer = r - lines, inner = r - s.top_solid_layers * dr - 3 * w;
+    const double band = M_PI * (outer * outer - inner * inner);
+    const double solid = role_length(layers[static_cast<std::size_t>(k)], PathRole::SolidInfill) * sp;
+    CHECK(solid > 0.7 * band);
+    CHECK(solid < 1.4 * band);
+  }
+}
+
 TEST_CASE(
     "ensure vertical shell thickness: solid infill along a cone's wall as wide as the slope leaves the shell thin",
     "[toolpath][fdm][shells]") {
@@ -188,6 +244,30 @@ TEST_CASE(
   s.ensure_vertical_shell_thickness = false;
   const auto off = plan_fdm_toolpaths(cone(n, h, dr), s);
   CHECK(role_length(off[8], PathRole::SolidInfill) > 1.5 * role_length(layers[8], PathRole::SolidInfill));
+}
+
+TEST_CASE("ensure vertical shell thickness: each layer's shells follow its own height and not the last layer's",
+          "[toolpath][fdm][shells]") {
+  // The cone, once with every layer 0.3 mm and once with a last layer of 0.05 mm. The
+  // shells of a layer more than the solid layers below the top see neither the last
+  // layer's region nor its height: they come out the same.
+  const int n = 20;
+  const double h = 0.3, dr = 0.4;
+  FdmToolpathSettings s;
+  s.perimeters = 2;
+  s.fill_density = 0.15;
+  s.ensure_vertical_shell_thickness = true;
+  std::vector<FdmLayerInput> thin_top = cone(n, h, dr);
+  thin_top.back().height = 0.05;
+  thin_top.back().z = thin_top[thin_top.size() - 2].z + 0.05;
+  const auto plain = plan_fdm_toolpaths(cone(n, h, dr), s);
+  const auto varied = plan_fdm_toolpaths(thin_top, s);
+  for (int k = 0; k < n - s.top_solid_layers - 1; ++k) {
+    CAPTURE(k);
+    const std::size_t i = static_cast<std::size_t>(k);
+    CHECK(role_length(varied[i], PathRole::SolidInfill) == Approx(role_length(plain[i], PathRole::SolidInfill)));
+    CHECK(role_length(varied[i], PathRole::InternalInfill) == Approx(role_length(plain[i], PathRole::InternalInfill)));
+  }
 }
 
 TEST_CASE("ensure vertical shell thickness: a box is solid in its top and bottom layers only",

@@ -1,6 +1,7 @@
 #include "toolpath/solid_layers.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "support/polygons.hpp"
 #include "toolpath/polygon_ops.hpp"
@@ -48,4 +49,52 @@ TEST_CASE("a thin solid band along a wall is widened into the infill area", "[to
   both.push_back(wide.front());
   CHECK(area(widen_narrow_solid(both, fill, w)) == Approx(400 - inside * inside + 100).margin(1e-3));
   CHECK(widen_narrow_solid({}, fill, w).empty());
+}
+
+TEST_CASE("an exposed surface drops the slivers narrower than a fifth of a width", "[toolpath][solid]") {
+  const double w = 0.45;
+  const ExPolygons layer{{square(0, 0, 20), {}}};
+  // The layer above 0.05 mm smaller all round (a contour's wobble): no top surface.
+  CHECK(exposed_surface(layer, {{square(0.05, 0.05, 19.9), {}}}, w).empty());
+  // Half of it above: the other half is the top surface, whole.
+  CHECK(area(exposed_surface(layer, {{test::rectangle(0, 0, 10, 20), {}}}, w)) == Approx(200.0).margin(1e-6));
+  CHECK(area(exposed_surface(layer, {}, w)) == Approx(400.0).margin(1e-6));
+}
+
+TEST_CASE("a wide solid part with an acute corner keeps its corner (PrusaSlicer's miter limit 5)",
+          "[toolpath][solid]") {
+  // A 30 degree wedge, 30 mm long: the opening moves its tip in by margin / sin 15° = 3.9
+  // margins and grows it back; at the default limit 3 the tip would be cut off and taken
+  // for a narrow part (then grown into the infill area), at PrusaSlicer's 5 it is restored.
+  const double w = 0.45, half = 30 * std::tan(15 * M_PI / 180);
+  const ExPolygons wedge{{{{50, 20}, {50 + half, 50}, {50 - half, 50}}, {}}};
+  const ExPolygons fill{{square(0, 0, 100), {}}};
+  CHECK(area(widen_narrow_solid(wedge, fill, w)) == Approx(area(wedge)).epsilon(1e-4));
+}
+
+TEST_CASE("solid masks with 0 or 1 top and bottom solid layers", "[toolpath][solid]") {
+  const std::vector<ExPolygons> box(5, ExPolygons{{square(0, 0, 10), {}}});
+  const auto none = solid_masks(box, 0, 0);
+  REQUIRE(none.size() == box.size());
+  for (const SolidMask& m : none) CHECK((m.solid.empty() && m.top_surface.empty()));
+  const auto one = solid_masks(box, 1, 1);
+  REQUIRE(one.size() == box.size());
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    CAPTURE(k);
+    CHECK(area(one[k].solid) == Approx(k == 0 || k == 4 ? 100.0 : 0.0).margin(1e-9));
+    CHECK(area(one[k].top_surface) == Approx(k == 4 ? 100.0 : 0.0).margin(1e-9));
+  }
+  CHECK(solid_masks({}, 3, 3).empty());
+}
+
+TEST_CASE("a hollow part's thin shells are dropped and its own bottom kept", "[toolpath][solid]") {
+  const double w = 0.45;
+  // A 0.6 mm band (narrower than 2 widths) and a 5 mm block: the band goes, the block stays.
+  const ExPolygons band{{test::rectangle(0, 0, 20, 0.6), {}}}, block{{test::rectangle(0, 5, 20, 5), {}}};
+  ExPolygons both = band;
+  both.push_back(block.front());
+  CHECK(area(drop_thin_shells(both, {}, w)) == Approx(100.0).margin(1e-3));
+  // The same band as the layer's own bottom surface is kept.
+  CHECK(area(drop_thin_shells(both, band, w)) == Approx(112.0).margin(1e-3));
+  CHECK(drop_thin_shells({}, band, w).empty());
 }
