@@ -19,8 +19,7 @@ constexpr double kFitZero = 0.6, kFitFull = 0.75;
 BiasEstimate mls_bias(const MlsSurface& surface, const Eigen::Vector3d& x, double max_offset_factor) {
   BiasEstimate b;
   // One neighbour query serves both g's gradient and the moments below.
-  thread_local std::vector<std::uint32_t> nb;
-  surface.neighbours(x, nb);
+  const std::vector<std::uint32_t>& nb = surface.neighbours_near(x);  // a superset: θ = 0 beyond the cutoff
   const MlsSample e = evaluate_mls<double>(x, nb, surface.cloud().points, surface.cloud().normals, surface.kernel(),
                                            MlsOrder::Gradient);
   const double gn = e.grad.norm();

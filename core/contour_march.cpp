@@ -10,6 +10,15 @@
 
 namespace mlslice {
 
+namespace {
+// Newton's step, relative to h, below which a point is on the zero set: Newton converges
+// quadratically, so after a step of 1e-6 h the point is within about (1e-6)² h of it
+// (and far within the contours' chord tolerance, 5e-3 h and more, where it is linear
+// next to a tangency). A bound of 1e-10 h, as before, cost one more MLS evaluation per
+// vertex (3 instead of 2 on most).
+constexpr double kNewtonStepTol = 1e-6;
+}  // namespace
+
 PlanePoint refine_on_plane(const MlsSurface& surface, const SlicePlane& plane, const Eigen::Vector3d& start) {
   PlanePoint out;
   const Eigen::Vector3d& d = plane.f.d;
@@ -29,7 +38,7 @@ PlanePoint refine_on_plane(const MlsSurface& surface, const SlicePlane& plane, c
     const double len = step.norm();
     if (len > 0.5 * h) step *= 0.5 * h / len;
     x += step;
-    if (len < 1e-10 * h) {
+    if (len < kNewtonStepTol * h) {
       // Accept only the energy-minimum sheet (see mls_projection.hpp).
       if (!on_true_sheet(e, x, h)) return out;
       out.status = PlanePointStatus::Ok;

@@ -15,6 +15,11 @@ class SpatialIndex {
   // order that depends only on the index and the query (so results are reproducible).
   // Must be safe to call from several threads at once.
   virtual void radius_search(const Eigen::Vector3d& centre, double radius, std::vector<std::uint32_t>& out) const = 0;
+  // True if radius_search lists the points in one order the index fixes, whatever the
+  // query: then a wider search, with the points beyond `radius` of another centre left
+  // out, lists exactly what a search at that centre would, in the same order (MlsSurface
+  // reuses one neighbour list for nearby queries on that ground).
+  virtual bool fixed_order() const { return false; }
 };
 
 }  // namespace mlslice

@@ -15,6 +15,9 @@ class UniformGridIndex final : public SpatialIndex {
   UniformGridIndex(const std::vector<Eigen::Vector3d>& points, double cell);
 
   void radius_search(const Eigen::Vector3d& centre, double radius, std::vector<std::uint32_t>& out) const override;
+  // The points come in the order of the cell-sorted array (rows of cells by z then y, each
+  // row's cells contiguous), whatever the query.
+  bool fixed_order() const override { return true; }
 
   double cell_size() const { return cell_; }
 
