@@ -50,6 +50,7 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
   j.field("persistence", persistence);
   j.field("components", a.components);
   j.field("sample_parts", a.sample_parts);
+  j.field("critical_points_computed", a.critical_points_computed);
   j.key("critical_points").begin_array();
   for (const CriticalPoint& e : ents) {
     j.begin_object();
@@ -239,6 +240,7 @@ int run_analyze(const Args& args) {
             << " Reeb arcs, " << a.entities.cancelled.size() << " cancelled";
   if (a.zeta_source == ZetaSource::CombinatorialSurface)
     std::cout << "; topology from the combinatorial surface (" << a.components << " component(s))";
+  if (!a.critical_points_computed) std::cout << "; critical points not computed (--topology surface)";
   std::cout << "\n";
   for (const auto& w : a.warnings) std::cerr << "warning: " << w << "\n";
   if (!a.failures.empty()) {

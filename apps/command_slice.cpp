@@ -540,7 +540,7 @@ int run_slice(const Args& args) {
       return 3;
     }
     double zmin = 0, zmax = 0;
-    if (const HeightRange range = surface_height_range(a, HeightFunction{}); range.valid) {
+    if (const HeightRange range = surface_height_range(a); range.valid) {
       // The surface's lowest and highest points, within the samples' heights: a stray
       // sheet of the MLS zero set beyond every sample (seen 12 mm under the chamfered
       // block, docs/real-parts.md) is not part of the print.

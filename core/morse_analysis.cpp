@@ -210,6 +210,7 @@ void check_noise(const MlsSurface& surface, MorseAnalysis& a, unsigned threads) 
 bool combinatorial_settles(const MorseAnalysis& a) {
   const CombinatorialAnalysis& c = *a.combinatorial;
   if (c.surface.status != CombinatorialStatus::Ok || c.topology.boundary_edges != 0) return false;
+  if (c.topology.counted == 0) return false;  // nothing counts: no topology, no height range
   if (!combinatorial_failures(c).empty()) return false;
   return a.pocket_area <= kMaxPocketArea * c.surface.h * c.surface.h;
 }
@@ -220,6 +221,7 @@ bool combinatorial_settles(const MorseAnalysis& a) {
 void settle_without_critical_points(const MlsSurface& surface, MorseAnalysis& a, unsigned threads) {
   Stopwatch clock;
   const SurfaceTopology& t = a.combinatorial->topology;
+  a.critical_points_computed = false;
   a.zeta_source = ZetaSource::CombinatorialSurface;
   a.euler_characteristic = t.euler;
   a.components = static_cast<int>(t.counted);
@@ -235,6 +237,7 @@ void settle_without_critical_points(const MlsSurface& surface, MorseAnalysis& a,
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
   MorseAnalysis a;
+  a.f = o.f;
   Stopwatch clock;
   CombinatorialOptions cmb = o.combinatorial;
   cmb.threads = o.threads;
@@ -275,7 +278,8 @@ MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& o) {
   return a;
 }
 
-HeightRange surface_height_range(const MorseAnalysis& analysis, const HeightFunction& f) {
+HeightRange surface_height_range(const MorseAnalysis& analysis) {
+  const HeightFunction& f = analysis.f;
   HeightRange r;
   const auto& ents = analysis.entities.entities;
   if (!ents.empty()) {

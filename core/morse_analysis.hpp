@@ -66,6 +66,9 @@ struct MorseAnalysis {
   double pocket_area = 0.0;
   Eigen::Vector3d pocket_at = Eigen::Vector3d::Zero();
   ZetaSource zeta_source = ZetaSource::CriticalPoints;
+  // False where TopologyRoute::CombinatorialFirst settled the topology without them.
+  bool critical_points_computed = true;
+  HeightFunction f;  // the height the analysis was made for (MorseOptions::f)
 };
 
 // Samples closer than this many h are one part: beyond 2 h two sheets' samples do not
@@ -98,15 +101,17 @@ constexpr std::size_t kNoiseDensityProbes = 200;
 
 MorseAnalysis analyse_morse(const MlsSurface& surface, const MorseOptions& options);
 
-// The heights (mm, along the analysis's direction) between which the surface lies: its
-// lowest and highest critical entities, or without them (TopologyRoute::CombinatorialFirst)
-// the lowest and highest vertex of the combinatorial surface's components that count.
-// `valid` is false when the analysis has neither.
+// The heights (mm, along analysis.f) between which the surface lies: its lowest and
+// highest critical entities, or without them (TopologyRoute::CombinatorialFirst) the
+// lowest and highest vertex of the combinatorial surface's components that count. Those
+// vertices lie on grid edges, so this range is within a grid cell (0.75 h) inside the
+// surface's at a rounded end (measured on the bundled double torus: 0.013 mm). `valid` is
+// false when the analysis has neither.
 struct HeightRange {
   bool valid = false;
   double low = 0.0, high = 0.0;
 };
-HeightRange surface_height_range(const MorseAnalysis& analysis, const HeightFunction& f);
+HeightRange surface_height_range(const MorseAnalysis& analysis);
 
 // The step of analyse_morse that reconciles the critical points' result (genus,
 // components, failures already in `a`) with the combinatorial surface's and the samples'

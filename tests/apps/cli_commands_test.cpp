@@ -215,10 +215,12 @@ TEST_CASE("analyze with --topology surface takes the double torus's topology fro
   REQUIRE(r.status == 0);
   CHECK(r.out.find("0 critical entities (0 max, 0 top saddle, 0 bottom saddle, 0 min), χ = -2, genus 2, 0 Reeb arcs") !=
         std::string::npos);
-  CHECK(r.out.find("topology from the combinatorial surface (1 component(s))") != std::string::npos);
+  CHECK(r.out.find("topology from the combinatorial surface (1 component(s)); critical points not computed") !=
+        std::string::npos);
   const std::string json = slurp(d.file("a.json"));
-  for (const char* key : {"\"genus\": 2", "\"components\": 1", "\"euler_characteristic\": -2", "\"used\": true",
-                          "\"combinatorial\":", "\"sample_parts\":", "\"checks_failed\": []"})
+  for (const char* key :
+       {"\"genus\": 2", "\"components\": 1", "\"euler_characteristic\": -2", "\"used\": true",
+        "\"critical_points_computed\": false", "\"combinatorial\":", "\"sample_parts\":", "\"checks_failed\": []"})
     CHECK(json.find(key) != std::string::npos);
   // The critical points were not computed: none listed, and no time spent on them.
   CHECK(json.find("\"critical_points\": []") != std::string::npos);
@@ -305,7 +307,7 @@ TEST_CASE("slice writes CLI, SLC and SVG that inspect reads back, every layer ma
     CHECK(report.find(key) != std::string::npos);
 }
 
-TEST_CASE("slice with --topology surface lays the double torus's layers between the combinatorial surface's ends",
+TEST_CASE("slice with --topology surface: the double torus's layers as on the paper's route, the first within a cell",
           "[cli][slice]") {
   test::TempDir d;
   const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
@@ -327,6 +329,29 @@ TEST_CASE("slice with --topology surface lays the double torus's layers between 
   CHECK(std::abs(stacks[0].front().z - stacks[1].front().z) < 0.68);
   for (std::size_t i = 0; i < stacks[1].size(); ++i)
     CHECK(stacks[1][i].polylines.size() == stacks[0][i].polylines.size());
+}
+
+TEST_CASE("the topology route is saved with --save, read back with --load, and a bad one in a profile is refused",
+          "[cli][slice][profile]") {
+  test::TempDir d;
+  const std::string example = std::string(MLSLICE_EXAMPLES_DIR) + "/double-torus.ply";
+  REQUIRE(run_mlslice({"slice", example, "-o", d.file("1.cli"), "--layer-height", "2", "--topology", "surface",
+                       "--save", d.file("p.ini")})
+              .status == 0);
+  const std::string ini = slurp(d.file("p.ini"));
+  CHECK(ini.find("\ntopology = surface\n") != std::string::npos);
+  REQUIRE(
+      run_mlslice({"slice", example, "-o", d.file("2.cli"), "--layer-height", "2", "--load", d.file("p.ini")}).status ==
+      0);
+  CHECK(slurp(d.file("1.cli")) == slurp(d.file("2.cli")));
+  {
+    std::ofstream bad(d.file("bad.ini"));
+    bad << "topology = fast\n";
+  }
+  const auto r = run_mlslice({"slice", example, "-o", d.file("3.cli"), "--load", d.file("bad.ini")});
+  CHECK(r.status == 1);
+  CHECK(r.err == "error: --topology: expected paper or surface, got 'fast'\n");
+  CHECK_FALSE(std::ifstream(d.file("3.cli")).good());
 }
 
 TEST_CASE("slice --no-bias-correction keeps the MLS zero set", "[cli][slice]") {

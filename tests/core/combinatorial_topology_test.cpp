@@ -141,36 +141,3 @@ TEST_CASE("combinatorial surface: two shapes in one cloud are two components",
   CHECK(c->levels->loops(0.0).size() == 2);
   CHECK(c->levels->loops(0.0)[0].component != c->levels->loops(0.0)[1].component);
 }
-
-TEST_CASE("analysis with the combinatorial surface first: its topology, no critical points, the height range",
-          "[combinatorial][morse]") {
-  const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusFlat, ShapeKind::DoubleTorus, ShapeKind::BoxWithHole);
-  CAPTURE(shape_name(kind));
-  const auto s = test::sampled_surface(kind, 20000);
-  MorseOptions o;
-  o.route = TopologyRoute::CombinatorialFirst;
-  const MorseAnalysis a = analyse_morse(*s.surface, o);
-  CHECK(a.failures.empty());
-  CHECK(a.zeta_source == ZetaSource::CombinatorialSurface);
-  CHECK(a.genus == s.shape->genus());
-  CHECK(a.components == 1);
-  CHECK(a.entities.entities.empty());
-  CHECK(a.reeb.arcs.empty());
-  bool traced = false;
-  for (const auto& stage : a.timing) traced |= stage.first == "integral_lines" || stage.first == "entities";
-  CHECK_FALSE(traced);
-  // The range is the combinatorial surface's, within a grid cell (and on the box the h over
-  // which the MLS zero set rounds its faces' edges) of the shape's.
-  const HeightRange r = surface_height_range(a, HeightFunction{});
-  REQUIRE(r.valid);
-  const BoundingBox b = s.shape->bounds();
-  const double tol = a.combinatorial->surface.cell + s.h;
-  CHECK(std::abs(r.low - b.min.z()) < tol);
-  CHECK(std::abs(r.high - b.max.z()) < tol);
-  // The paper's route on the same surface: its range is its extreme critical entities'.
-  const MorseAnalysis paper = analyse_morse(*s.surface, MorseOptions{});
-  REQUIRE_FALSE(paper.entities.entities.empty());
-  const HeightRange p = surface_height_range(paper, HeightFunction{});
-  CHECK(p.low == paper.entities.entities.front().height);
-  CHECK(p.high == paper.entities.entities.back().height);
-}

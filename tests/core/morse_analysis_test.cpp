@@ -1,8 +1,12 @@
 // How analyse_morse reconciles its two topologies (settle_topology), on results made by
-// hand: which source wins, and what is a failed check.
+// hand: which source wins, and what is a failed check; and its two routes
+// (TopologyRoute) on sampled analytic shapes.
 #include "core/morse_analysis.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support/fixtures.hpp"
 
 using namespace mlslice;
 
@@ -103,4 +107,38 @@ TEST_CASE("a combinatorial surface with area far from every sample is a failed c
   CHECK(near.failures.empty());
   CHECK(near.zeta_source == ZetaSource::CombinatorialSurface);
   CHECK(near.warnings == std::vector<std::string>{"critical points: the Euler identity fails"});
+}
+
+TEST_CASE("analysis with the combinatorial surface first: its topology, no critical points, the height range",
+          "[combinatorial][morse]") {
+  const auto kind = GENERATE(ShapeKind::Sphere, ShapeKind::TorusFlat, ShapeKind::DoubleTorus, ShapeKind::BoxWithHole);
+  CAPTURE(shape_name(kind));
+  const auto s = test::sampled_surface(kind, 20000);
+  MorseOptions o;
+  o.route = TopologyRoute::CombinatorialFirst;
+  const MorseAnalysis a = analyse_morse(*s.surface, o);
+  CHECK(a.failures.empty());
+  CHECK(a.zeta_source == ZetaSource::CombinatorialSurface);
+  CHECK(a.genus == s.shape->genus());
+  CHECK(a.components == 1);
+  CHECK_FALSE(a.critical_points_computed);
+  CHECK(a.entities.entities.empty());
+  CHECK(a.reeb.arcs.empty());
+  bool traced = false;
+  for (const auto& stage : a.timing) traced |= stage.first == "integral_lines" || stage.first == "entities";
+  CHECK_FALSE(traced);
+  // The range is the combinatorial surface's, within a grid cell (and on the box the h over
+  // which the MLS zero set rounds its faces' edges) of the shape's.
+  const HeightRange r = surface_height_range(a);
+  REQUIRE(r.valid);
+  const BoundingBox b = s.shape->bounds();
+  const double tol = a.combinatorial->surface.cell + s.h;
+  CHECK(std::abs(r.low - b.min.z()) < tol);
+  CHECK(std::abs(r.high - b.max.z()) < tol);
+  // The paper's route on the same surface: its range is its extreme critical entities'.
+  const MorseAnalysis paper = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE_FALSE(paper.entities.entities.empty());
+  const HeightRange p = surface_height_range(paper);
+  CHECK(p.low == paper.entities.entities.front().height);
+  CHECK(p.high == paper.entities.entities.back().height);
 }
