@@ -41,6 +41,21 @@ double internal_infill_length(const std::string& gcode) {
   return total;
 }
 
+// Each case's options added to `slice PLY -o OUT`: the run fails with exactly that one-line
+// error and writes nothing.
+using BadCases = std::vector<std::pair<std::vector<std::string>, std::string>>;
+void check_one_line_errors(const std::string& ply, const std::string& out, const BadCases& cases) {
+  for (const auto& [args, error] : cases) {
+    std::vector<std::string> a = {"slice", ply, "-o", out};
+    a.insert(a.end(), args.begin(), args.end());
+    const auto r = run_mlslice(a);
+    CAPTURE(args);
+    CHECK(r.status == 1);
+    CHECK(r.err == error);
+    CHECK(!std::filesystem::exists(out));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("G-code of a sampled box with a hole, checked by gcoder", "[cli][gcode]") {
@@ -330,24 +345,18 @@ TEST_CASE("G-code for print hosts: thumbnails, progress by time, objects a host 
 TEST_CASE("thumbnail sizes and machine limits: bad values are one-line errors", "[cli][gcode][bad]") {
   TempDir d;
   REQUIRE(run_mlslice({"sample", "box", "-n", "3000", "-o", d.file("b.ply")}).status == 0);
-  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"--thumbnails", "16x16,0x20"}, "error: --thumbnails: '0x20', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
-      {{"--thumbnails", "big"}, "error: --thumbnails: 'big', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
+  const BadCases cases = {
+      {{"--thumbnails", "16x16,0x20"},
+       "error: --thumbnails: '0x20', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
+      {{"--thumbnails", "big"},
+       "error: --thumbnails: 'big', expected WxH with 1 to 1024 pixels a side (e.g. 220x124)\n"},
       {{"--machine-max-acceleration-x", "fast"},
        "error: the argument ('fast') for option '--machine-max-acceleration-x' is invalid\n"},
       {{"--machine-max-jerk-x", "-1"}, "error: --machine-max-jerk-x: expected 0 or more, got -1\n"},
       {{"--min-print-speed", "0"},
        "error: --slowdown-below-layer-time: expected 0 or more s, --min-print-speed: a positive mm/s\n"},
   };
-  for (const auto& [args, error] : cases) {
-    std::vector<std::string> a = {"slice", d.file("b.ply"), "-o", d.file("out.gcode")};
-    a.insert(a.end(), args.begin(), args.end());
-    const auto r = run_mlslice(a);
-    CAPTURE(args);
-    CHECK(r.status == 1);
-    CHECK(r.err == error);
-    CHECK(slurp(d.file("out.gcode")).empty());
-  }
+  check_one_line_errors(d.file("b.ply"), d.file("out.gcode"), cases);
 }
 
 TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its start and end G-code evaluated", "[cli][gcode][profile]") {
@@ -688,7 +697,7 @@ TEST_CASE("a profile's bridge settings take effect, bad ones are one-line errors
   const std::size_t bridge = g.find("\n;TYPE:Bridge infill\n;WIDTH:0.45\n");
   REQUIRE(bridge != std::string::npos);
   CHECK(g.find(" F1500\n", bridge) < g.find(";TYPE:", bridge + 2));
-  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+  const BadCases cases = {
       {{"--bridge-speed", "0"}, "error: --bridge-speed: expected a positive speed in mm/s, got 0\n"},
       {{"--bridge-speed", "50%"}, "error: the argument ('50%') for option '--bridge-speed' is invalid\n"},
       {{"--bridge-flow-ratio", "3"}, "error: --bridge-flow-ratio: expected more than 0 and at most 2, got 3\n"},
@@ -696,15 +705,7 @@ TEST_CASE("a profile's bridge settings take effect, bad ones are one-line errors
       {{"--bridge-angle", "-10"},
        "error: --bridge-angle: expected 0 (automatic) or a direction of more than 0 degrees, got -10\n"},
   };
-  for (const auto& [args, error] : cases) {
-    std::vector<std::string> a = {"slice", d.file("b.ply"), "-o", d.file("x.gcode")};
-    a.insert(a.end(), args.begin(), args.end());
-    const auto bad = run_mlslice(a);
-    CAPTURE(args);
-    CHECK(bad.status != 0);
-    CHECK(bad.err == error);
-    CHECK(!std::filesystem::exists(d.file("x.gcode")));
-  }
+  check_one_line_errors(d.file("b.ply"), d.file("x.gcode"), cases);
   // A percentage in a profile's bridge_speed names the file and line, as PrusaSlicer takes none there.
   spit(d.file("q.ini"), "bridge_speed = 50%\n");
   r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("x.gcode"), "--load", d.file("q.ini")});
@@ -800,20 +801,12 @@ TEST_CASE("per-feature accelerations: from a profile, M204 per feature and the d
   CHECK(estimated_seconds(slow) > estimated_seconds(none));
   CHECK(estimated_seconds(g) > estimated_seconds(none));  // 500-1400 under the 1500 limit
   CHECK(estimated_seconds(slow) > estimated_seconds(g));
-  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+  const BadCases cases = {
       {{"--bridge-acceleration", "-5"}, "error: --bridge-acceleration: expected 0 (unchanged) or more mm/s², got -5\n"},
       {{"--default-acceleration", "fast"},
        "error: the argument ('fast') for option '--default-acceleration' is invalid\n"},
       {{"--first-layer-acceleration", "nan"},
        "error: --first-layer-acceleration: expected 0 (unchanged) or more mm/s², got nan\n"},
   };
-  for (const auto& [args, error] : cases) {
-    std::vector<std::string> a = {"slice", d.file("b.ply"), "-o", d.file("x.gcode")};
-    a.insert(a.end(), args.begin(), args.end());
-    const auto bad = run_mlslice(a);
-    CAPTURE(args);
-    CHECK(bad.status != 0);
-    CHECK(bad.err == error);
-    CHECK(!std::filesystem::exists(d.file("x.gcode")));
-  }
+  check_one_line_errors(d.file("b.ply"), d.file("x.gcode"), cases);
 }
