@@ -141,6 +141,9 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
     j.key("component_areas_mm2").begin_array();
     for (const SurfaceComponent& k : c.topology.components) j.value(k.area);
     j.end_array();
+    j.key("flat_face_heights").begin_array();
+    for (const double z : c.flat_heights) j.value(z);
+    j.end_array();
     j.end_object();
   }
   j.key("candidates").begin_object();

@@ -237,6 +237,36 @@ std::vector<LevelLoop> LevelSetIndex::loops(double z) const {
 
 namespace mlslice {
 
+namespace {
+
+// CombinatorialAnalysis::flat_heights: the heights of the flat triangles (all three
+// vertices within kFlatFaceTolerance h of one height), sorted, in runs within that
+// tolerance of their first that hold kFlatFaceTriangles or more. A triangle of the
+// marching tetrahedra has its vertices on edges that leave the grid planes, so it is flat
+// only where the zero set itself is (a vertical wall's vertices on horizontal grid edges
+// share their grid plane's height, but no triangle lies in that plane).
+std::vector<double> flat_face_heights(const CombinatorialSurface& cs, const SurfaceTopology& t,
+                                      const HeightFunction& f) {
+  const double tol = kFlatFaceTolerance * cs.h;
+  std::vector<double> z;
+  for (const auto& tri : cs.triangles) {
+    if (t.components[t.vertex_component[tri[0]]].negligible) continue;
+    const double a = f(cs.vertices[tri[0]]), b = f(cs.vertices[tri[1]]), c = f(cs.vertices[tri[2]]);
+    if (std::max({a, b, c}) - std::min({a, b, c}) <= tol) z.push_back(a);
+  }
+  std::sort(z.begin(), z.end());
+  std::vector<double> out;
+  for (std::size_t i = 0; i < z.size();) {
+    std::size_t j = i;
+    while (j < z.size() && z[j] - z[i] <= tol) ++j;
+    if (j - i >= kFlatFaceTriangles) out.push_back(z[i]);
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::shared_ptr<const CombinatorialAnalysis> analyse_combinatorial(const MlsSurface& surface, const HeightFunction& f,
                                                                    const CombinatorialOptions& options) {
   auto a = std::make_shared<CombinatorialAnalysis>();
@@ -245,6 +275,7 @@ std::shared_ptr<const CombinatorialAnalysis> analyse_combinatorial(const MlsSurf
   a->topology = surface_topology(a->surface, a->edges);
   drop_unsupported(a->topology, a->surface, surface, options.threads);
   a->levels = std::make_unique<LevelSetIndex>(a->surface, a->edges, a->topology, f);
+  a->flat_heights = flat_face_heights(a->surface, a->topology, f);
   return a;
 }
 

@@ -124,7 +124,17 @@ struct CombinatorialAnalysis {
   SurfaceEdges edges;
   SurfaceTopology topology;
   std::unique_ptr<LevelSetIndex> levels;
+  // Heights (mm, along f) of the flat faces across f: kFlatFaceTriangles or more triangles
+  // of counted components lying flat at one height, to within kFlatFaceTolerance h. The
+  // corners' value is the distance to the samples' plane, linear across a flat face, so
+  // the vertices interpolated on it lie on it to rounding (combinatorial_surface.hpp).
+  // Ascending.
+  std::vector<double> flat_heights;
 };
+
+// A face: this many flat triangles at one height (a face of a few grid cells).
+constexpr std::size_t kFlatFaceTriangles = 16;
+constexpr double kFlatFaceTolerance = 1e-9;
 
 std::shared_ptr<const CombinatorialAnalysis> analyse_combinatorial(const MlsSurface& surface, const HeightFunction& f,
                                                                    const CombinatorialOptions& options);

@@ -12,6 +12,7 @@
 #include "core/saddle_contours.hpp"
 #include "core/sample_coverage.hpp"
 #include "core/signed_area.hpp"
+#include "core/spread_indices.hpp"
 #include "core/uniform_grid_index.hpp"
 #include "core/zero_set_orientation.hpp"
 
@@ -233,6 +234,54 @@ std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane&
   return bridged.size();
 }
 
+// Next to a flat face the MLS surface rounds the face's edge over about h, and the
+// combinatorial surface's loops and the marched contours there count the rounding's
+// wobbles too (measured: the corpus's chamfered block 0.25 h above its bottom face, 3 loops
+// and 4 contours for the part's 2). The plane kFaceReach h beyond the face, on this
+// plane's side, is past the rounding: its loops, moved onto this plane, say which of this
+// plane's contours are the part's (each loop followed, at kFaceFollow of its probes
+// within kLoopMatchFactor h, by a contour of its own; a sloped wall moves by its slope
+// times the distance between the planes, within that). The others are left out. Returns
+// whether every such loop found its contour; then `contours` holds those only and `zeta`
+// is their count. The paper's route does the same with its degenerate regions' boundaries
+// (use_region_boundaries).
+constexpr double kFaceReach = 1.0;
+constexpr double kFaceFollow = 0.9;
+
+bool loop_follows_contour(const LevelLoop& l, const Contour& c, double h) {
+  const std::vector<std::size_t> probes = spread_indices(l.points.size(), 16);
+  std::size_t near = 0;
+  for (const std::size_t i : probes) near += distance_to_contour(c, l.points[i]) < kLoopMatchFactor * h;
+  return !probes.empty() && static_cast<double>(near) >= kFaceFollow * static_cast<double>(probes.size());
+}
+
+bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
+                                  double zs, std::vector<Contour>& contours, int& zeta, double& face) {
+  const double h = surface.h();
+  const auto& faces = comb.flat_heights;
+  const auto nearest = std::min_element(faces.begin(), faces.end(),
+                                        [&](double a, double b) { return std::abs(a - zs) < std::abs(b - zs); });
+  if (nearest == faces.end() || !(std::abs(*nearest - zs) < kFaceReach * h)) return false;
+  face = *nearest;
+  const double beyond = face + std::copysign(kFaceReach * h, zs - face);
+  std::vector<LevelLoop> loops = level_loops(comb, surface, beyond);
+  for (LevelLoop& l : loops)
+    for (Eigen::Vector3d& p : l.points) p = f.onto(p, zs);
+  std::vector<char> taken(contours.size(), 0);
+  for (const LevelLoop& l : loops) {
+    bool found = false;
+    for (std::size_t k = 0; k < contours.size() && !found; ++k)
+      if (!taken[k] && loop_follows_contour(l, contours[k], h)) taken[k] = found = true;
+    if (!found) return false;
+  }
+  std::vector<Contour> kept;
+  for (std::size_t k = 0; k < contours.size(); ++k)
+    if (taken[k]) kept.push_back(std::move(contours[k]));
+  contours = std::move(kept);
+  zeta = static_cast<int>(loops.size());
+  return true;
+}
+
 // Where the marched contours and the combinatorial loops part: loops no contour passes
 // near, contours near no loop (within kLoopMatchFactor h), worded for the report.
 std::string loop_disagreement(const std::vector<LevelLoop>& loops, const std::vector<Contour>& contours, double h) {
@@ -451,9 +500,19 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       if (bridged > 0)
         w << "; " << bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
       if (raw > 0) w << " (" << raw << " of them as the combinatorial surface's loop, within a grid cell of it)";
+      std::vector<Contour> past_face = again;
+      int face_zeta = 0;
+      double face = 0.0;
       if (static_cast<int>(again.size()) == layer.zeta) {
         layer.status = LayerStatus::Recovered;
         w << "; recovered";
+      } else if (keep_contours_past_flat_face(*comb, surface, f, zs, past_face, face_zeta, face)) {
+        layer.status = LayerStatus::Recovered;
+        w << "; " << again.size() << " with seeds all along the loops; recovered next to the flat face at z = " << face
+          << ": the " << face_zeta << " contour(s) the surface has " << kFaceReach << " h past it kept, "
+          << again.size() - past_face.size() << " of the face's rounding left out (ζ taken there)";
+        again = std::move(past_face);
+        layer.zeta = face_zeta;
       } else {
         layer.status = LayerStatus::Mismatch;
         w << "; " << marched << " with seeds all along the loops" << (bridged > 0 ? " (before the bridged)" : "")
