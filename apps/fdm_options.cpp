@@ -89,6 +89,9 @@ po::options_description fdm_options_description(FdmOptions& o) {
       "degrees: the direction of every bridge's lines (0: the best anchored, found per bridge; 180 for 0°)")(
       "thick-bridges", po::value(&t.bridges.thick)->default_value(true)->implicit_value(true),
       "bridges as round threads of the nozzle's diameter (PrusaSlicer's; 0: flat beads of the extrusion width)")(
+      "overhangs", po::value(&t.overhangs)->default_value(true)->implicit_value(true),
+      "perimeters over air (the nozzle not wholly over the layer below) at the bridge flow, speed and fan "
+      "(PrusaSlicer's; 0: plain perimeters)")(
       "default-acceleration", po::value(&g.default_acceleration)->default_value(0.0),
       "mm/s²: M204 after each feature's own and for travels (0: no M204 at all)")(
       "perimeter-acceleration", po::value(&g.perimeter_acceleration)->default_value(0.0),

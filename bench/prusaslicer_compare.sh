@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Side by side with PrusaSlicer on the same model and settings: PrusaSlicer slices the exact
 # mesh (mlslice sample --mesh), mlslice a point sample of it.
-#   bench/prusaslicer_compare.sh [SHAPE] [POINTS]      (default: box-hole 100000)
+#   bench/prusaslicer_compare.sh [SHAPE] [POINTS] [MLSLICE OPTION ...]   (default: box-hole 100000)
+# Options after POINTS go to mlslice only (e.g. --overhangs 0 for the figures before them).
 # Installs Debian's prusa-slicer if it is missing (as root). Prints layers, filament and the
 # time each took, and writes out/compare-<shape>.{stl,ply,prusa.gcode,mlslice.gcode}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 shape=${1:-box-hole} points=${2:-100000}
+shift $(($# < 2 ? $# : 2))
 if ! command -v prusa-slicer >/dev/null; then
   [ "$(id -u)" -eq 0 ] || { echo "needs prusa-slicer: sudo apt-get install -y prusa-slicer" >&2; exit 1; }
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq prusa-slicer >/dev/null
@@ -33,7 +35,7 @@ t0=$(now)
 prusa-slicer --export-gcode "$base.stl" --output "$base.prusa.gcode" "${settings[@]}" "${prusa_width[@]}" \
   >/dev/null 2>&1
 t1=$(now)
-build/bin/mlslice slice "$base.ply" -o "$base.mlslice.gcode" "${settings[@]}" --extrusion-width 0.45 2>/dev/null
+build/bin/mlslice slice "$base.ply" -o "$base.mlslice.gcode" "${settings[@]}" --extrusion-width 0.45 "$@" 2>/dev/null
 t2=$(now)
 report() {  # file name time
   local layers filament estimate

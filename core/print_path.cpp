@@ -8,6 +8,8 @@ const char* to_string(PathRole role) {
       return "External perimeter";
     case PathRole::Perimeter:
       return "Perimeter";
+    case PathRole::OverhangPerimeter:
+      return "Overhang perimeter";
     case PathRole::SolidInfill:
       return "Solid infill";
     case PathRole::TopSolidInfill:

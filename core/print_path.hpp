@@ -7,7 +7,17 @@
 
 namespace mlslice {
 
-enum class PathRole { ExternalPerimeter, Perimeter, SolidInfill, TopSolidInfill, InternalInfill, BridgeInfill, Skirt };
+// OverhangPerimeter: the parts of a perimeter loop over air (toolpath/overhangs.hpp).
+enum class PathRole {
+  ExternalPerimeter,
+  Perimeter,
+  OverhangPerimeter,
+  SolidInfill,
+  TopSolidInfill,
+  InternalInfill,
+  BridgeInfill,
+  Skirt
+};
 
 // PrusaSlicer's ;TYPE: names (print-farm tools and G-code viewers read them).
 const char* to_string(PathRole role);
@@ -19,7 +29,8 @@ struct ExtrusionPath {
   double width = 0.45;                  // mm
   // The bead's cross-section: a rounded rectangle of `width` by the layer height
   // (PrusaSlicer's model), or a round thread of diameter `width` (PrusaSlicer's thick
-  // bridges), times `flow_ratio` (PrusaSlicer's bridge_flow_ratio on thin bridges).
+  // bridges and overhang perimeters), times `flow_ratio` (PrusaSlicer's bridge_flow_ratio
+  // on thin bridges).
   bool round_bead = false;
   double flow_ratio = 1.0;
   // The travel to this path's first point leaves the part (crosses a boundary of the

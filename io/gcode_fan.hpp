@@ -4,9 +4,9 @@
 // a layer shorter than `fan_below_layer_time` (its time after the cooling slow-down) gets
 // more, linearly up to `max_fan_speed` at `slowdown_below_layer_time` and below; from the
 // first enabled layer up to `full_fan_speed_layer` the speed ramps up linearly. Bridges
-// run the fan at `bridge_fan_speed` (ramped the same way) where that is faster than the
-// layer's, whatever `cooling` says. Speeds in percent, times in seconds, layers 0-based as
-// PrusaSlicer counts them.
+// (bridge infill and overhang perimeters) run the fan at `bridge_fan_speed` (ramped the same way) where that is faster
+// than the layer's, whatever `cooling` says. Speeds in percent, times in seconds, layers 0-based as PrusaSlicer counts
+// them.
 #include <cstddef>
 
 #include "io/gcode_cooling.hpp"
@@ -21,7 +21,7 @@ struct FanSettings {
   double fan_below_layer_time = 60.0;
   int disable_fan_first_layers = 1;
   int full_fan_speed_layer = 0;
-  double bridge_fan_speed = 100.0;  // PrusaSlicer's: while printing bridge infill
+  double bridge_fan_speed = 100.0;  // PrusaSlicer's: while printing bridge infill and overhang perimeters
 };
 
 // The fan speed (integer percent, 0-100) of layer `layer` (0-based) that takes

@@ -120,6 +120,7 @@ double role_speed(PathRole r, const GcodeSettings& g) {
       return g.top_solid_infill_speed;
     case PathRole::InternalInfill:
       return g.infill_speed;
+    case PathRole::OverhangPerimeter:  // PrusaSlicer's: overhangs at the bridge speed
     case PathRole::BridgeInfill:
       return g.bridge_speed;
   }
@@ -400,14 +401,19 @@ double path_height(const ExtrusionPath& path, double layer_height) {
 // height changes by more than its EPSILON.
 constexpr double kHeightTolerance = 1e-4;  // mm
 
+// Bridge infill and overhang perimeters (PrusaSlicer's is_bridge): the bridge speed and
+// fan, never slowed by the cooling.
+bool is_bridge(PathRole role) { return role == PathRole::BridgeInfill || role == PathRole::OverhangPerimeter; }
+
 // A path's acceleration in PrusaSlicer 2.5's order (GCode::_extrude): the first layer's,
-// the perimeters', the bridges', the infill's (solid, top and bridges too), each where not 0,
-// else the default (the skirt's too). mm/s².
+// the perimeters' (overhangs too), the bridges', the infill's (solid, top and bridges too),
+// each where not 0, else the default (the skirt's too). mm/s².
 double path_acceleration(PathRole role, bool first_layer, const GcodeSettings& g) {
-  const bool perimeter = role == PathRole::ExternalPerimeter || role == PathRole::Perimeter;
-  const bool bridge = role == PathRole::BridgeInfill;
-  const bool infill =
-      bridge || role == PathRole::InternalInfill || role == PathRole::SolidInfill || role == PathRole::TopSolidInfill;
+  const bool perimeter =
+      role == PathRole::ExternalPerimeter || role == PathRole::Perimeter || role == PathRole::OverhangPerimeter;
+  const bool bridge = is_bridge(role);
+  const bool infill = role == PathRole::BridgeInfill || role == PathRole::InternalInfill ||
+                      role == PathRole::SolidInfill || role == PathRole::TopSolidInfill;
   if (first_layer && g.first_layer_acceleration > 0) return g.first_layer_acceleration;
   if (perimeter && g.perimeter_acceleration > 0) return g.perimeter_acceleration;
   if (bridge && g.bridge_acceleration > 0) return g.bridge_acceleration;
@@ -446,7 +452,7 @@ std::vector<std::size_t> plan_layers(Planner& p, const std::vector<PrintLayer>& 
     double height = l.height;  // the last ;HEIGHT: written
     for (const ExtrusionPath& path : l.paths) {
       if (path.points.size() < 2) continue;
-      const bool bridge = path.role == PathRole::BridgeInfill;
+      const bool bridge = is_bridge(path.role);
       const int next = labels && path.object >= 0 && static_cast<std::size_t>(path.object) < g.object_names.size()
                            ? path.object
                            : -1;

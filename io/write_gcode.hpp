@@ -38,7 +38,7 @@ struct GcodeSettings {
   double retract_before_travel = 2.0;                  // mm: shorter travels do not retract
   double travel_speed = 130.0, perimeter_speed = 45.0, external_perimeter_speed = 25.0;
   double infill_speed = 80.0, solid_infill_speed = 20.0, top_solid_infill_speed = 15.0;
-  // mm/s, bridge infill (PrusaSlicer's bridge_speed); never slowed by the cooling (as in
+  // mm/s, bridge infill and overhang perimeters (PrusaSlicer's bridge_speed); never slowed by the cooling (as in
   // PrusaSlicer, whose cooling adjusts only the other extrusions).
   double bridge_speed = 60.0;
   double first_layer_speed = 30.0;  // mm/s, every extrusion of layer 1 whatever its role (PrusaSlicer's)

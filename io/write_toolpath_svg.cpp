@@ -16,6 +16,8 @@ const char* colour(PathRole r) {
       return "#ff7d38";
     case PathRole::Perimeter:
       return "#ffe64d";
+    case PathRole::OverhangPerimeter:
+      return "#0000ff";  // PrusaSlicer's "Overhang perimeter" (0, 0, 1)
     case PathRole::SolidInfill:
       return "#d732d7";
     case PathRole::TopSolidInfill:

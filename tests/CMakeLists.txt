@@ -65,6 +65,7 @@ add_executable(mlslice_toolpath_tests
   toolpath/infill_cubic_test.cpp
   toolpath/infill_gyroid_test.cpp
   toolpath/infill_test.cpp
+  toolpath/overhangs_test.cpp
   toolpath/perimeters_test.cpp
   toolpath/polygon_ops_test.cpp
   toolpath/seam_test.cpp

@@ -11,6 +11,7 @@ add_library(mlslice_toolpath
   infill.cpp
   infill_cubic.cpp
   infill_gyroid.cpp
+  overhangs.cpp
   layer_regions.cpp
   path_order.cpp
   perimeters.cpp

@@ -9,6 +9,7 @@
 #include "core/convex_hull.hpp"
 #include "core/parallel_for.hpp"
 #include "toolpath/bridge_direction.hpp"
+#include "toolpath/overhangs.hpp"
 #include "toolpath/path_order.hpp"
 #include "toolpath/perimeters.hpp"
 #include "toolpath/polygon_ops.hpp"
@@ -134,10 +135,33 @@ void warn_thin(const Perimeters& per, double width, PrintLayer& out) {
   }
 }
 
+// A loop cut into its supported and overhang runs (toolpath/overhangs.hpp), in its order:
+// the overhang runs with the bridging flow. A loop that never crosses the support's edge
+// stays one closed path (an overhang one if it is wholly over air).
+void add_loop_runs(std::vector<ExtrusionPath>& out, ExtrusionPath loop, const ExPolygons& support,
+                   const BridgeFlow& flow) {
+  std::vector<LoopRun> runs = split_overhangs(loop.points, support);
+  if (runs.size() == 1) runs.front().points = std::move(loop.points);  // the loop as it was
+  for (LoopRun& r : runs) {
+    ExtrusionPath p = loop;
+    p.closed = runs.size() == 1;
+    p.points = std::move(r.points);
+    if (r.overhang) {
+      p.role = PathRole::OverhangPerimeter;
+      p.width = flow.width;
+      p.round_bead = flow.round;
+      p.flow_ratio = flow.flow_ratio;
+    }
+    if (p.points.size() >= 2) out.push_back(std::move(p));
+  }
+}
+
 // The perimeter loops of an island in print order: by loop index, inner first unless
-// external first; each index's loops started at their seam and ordered nearest-next.
+// external first; each index's loops started at their seam and ordered nearest-next, then
+// cut into runs over `support` (null: no overhangs).
 std::vector<ExtrusionPath> perimeter_paths(const Perimeters& per, int layer, const FdmToolpathSettings& s,
-                                           const Eigen::Vector2d& rear, Eigen::Vector2d& position) {
+                                           const ExPolygons* support, double height, const Eigen::Vector2d& rear,
+                                           Eigen::Vector2d& position) {
   std::vector<ExtrusionPath> result;
   std::vector<int> order;
   for (int i = 0; i < s.perimeters; ++i) order.push_back(s.external_perimeters_first ? i : s.perimeters - 1 - i);
@@ -164,7 +188,12 @@ std::vector<ExtrusionPath> perimeter_paths(const Perimeters& per, int layer, con
       }
       order_nearest_next(loops, position, false);
     }
-    result.insert(result.end(), loops.begin(), loops.end());
+    if (!support) {
+      result.insert(result.end(), loops.begin(), loops.end());
+      continue;
+    }
+    const BridgeFlow flow = bridge_flow(s.bridges, s.extrusion_width, bead_spacing(s.extrusion_width, height));
+    for (ExtrusionPath& l : loops) add_loop_runs(result, std::move(l), *support, flow);
   }
   return result;
 }
@@ -183,13 +212,14 @@ std::vector<ExtrusionPath> bridge_paths(const IslandPlan& plan, const ExPolygons
 
 // The paths of one island (one outer boundary with its holes), in print order: perimeters,
 // bridges, sparse, solid, top solid infill (its look matters most, so last). `internal` is
-// the part of its solid infill bridged over the sparse infill below.
+// the part of its solid infill bridged over the sparse infill below; `support` what carries
+// its perimeters (null: no overhangs).
 std::vector<ExtrusionPath> island_paths(const IslandPlan& plan, const ExPolygons& internal, int layer,
-                                        const FdmToolpathSettings& s, const Eigen::Vector2d& rear,
-                                        Eigen::Vector2d& position, PrintLayer& out) {
+                                        const FdmToolpathSettings& s, const ExPolygons* support,
+                                        const Eigen::Vector2d& rear, Eigen::Vector2d& position, PrintLayer& out) {
   const double w = s.extrusion_width, sp = bead_spacing(w, out.height);
   warn_thin(plan.per, w, out);
-  std::vector<ExtrusionPath> result = perimeter_paths(plan.per, layer, s, rear, position);
+  std::vector<ExtrusionPath> result = perimeter_paths(plan.per, layer, s, support, out.height, rear, position);
   std::vector<ExtrusionPath> fill = bridge_paths(plan, internal, bridge_flow(s.bridges, w, sp), solid_angle(s, layer));
   const ExPolygons solid = internal.empty() ? plan.solid : difference(plan.solid, internal);
   const InfillParams sparse_params{s.fill_pattern, s.fill_density, s.fill_angle, sp, layer, out.z, true};
@@ -292,9 +322,11 @@ std::vector<ExPolygons> internal_bridges(const std::vector<FdmLayerInput>& layer
 }
 
 // The second pass over one layer: the skirt, then the islands nearest-next by their outer
-// boundary's nearest vertex (once an object is started, its islands first).
+// boundary's nearest vertex (once an object is started, its islands first). `support`: what
+// carries the perimeters (null: no overhangs).
 void print_layer(const FdmLayerInput& in, const std::vector<IslandPlan>& plans, const std::vector<ExPolygons>& internal,
-                 std::size_t k, const FdmToolpathSettings& s, const Eigen::Vector2d& rear, PrintLayer& pl) {
+                 const ExPolygons* support, std::size_t k, const FdmToolpathSettings& s, const Eigen::Vector2d& rear,
+                 PrintLayer& pl) {
   const ExPolygons& region = in.region;
   // Each layer starts from its bounding box's corner, so that layers are independent
   // (parallel, and the same output for any thread count).
@@ -323,7 +355,7 @@ void print_layer(const FdmLayerInput& in, const std::vector<IslandPlan>& plans, 
     done[best] = true;
     current = object_of(best);
     std::vector<ExtrusionPath> paths =
-        island_paths(plans[best], internal[best], static_cast<int>(k), s, rear, position, pl);
+        island_paths(plans[best], internal[best], static_cast<int>(k), s, support, rear, position, pl);
     // Travels inside the island need no retraction; the first one arrives from outside.
     const ExPolygons island{region[best]};
     for (std::size_t i = 1; i < paths.size(); ++i)
@@ -365,7 +397,10 @@ std::vector<PrintLayer> plan_fdm_toolpaths(const std::vector<FdmLayerInput>& lay
     pl.z = layers[k].z;
     pl.height = layers[k].height;
     if (layers[k].region.empty()) return;
-    print_layer(layers[k], plans[k], internal_bridges(layers, plans, sparse, k, s), k, s, rear, pl);
+    const ExPolygons support =
+        k > 0 && s.overhangs ? overhang_support(layers[k - 1].region, s.bridges.nozzle_diameter) : ExPolygons{};
+    print_layer(layers[k], plans[k], internal_bridges(layers, plans, sparse, k, s),
+                k > 0 && s.overhangs ? &support : nullptr, k, s, rear, pl);
   });
   if (stats)
     for (const std::vector<IslandPlan>& layer : plans) {

@@ -1,6 +1,6 @@
 #pragma once
-// FDM toolpaths for every layer: perimeters, bridges (toolpath/bridges.hpp), solid and sparse
-// infill, skirt, in print order.
+// FDM toolpaths for every layer: perimeters (their overhangs: toolpath/overhangs.hpp), bridges
+// (toolpath/bridges.hpp), solid and sparse infill, skirt, in print order.
 // Option names follow PrusaSlicer's (apps/ maps --perimeters etc. onto these fields).
 #include "core/print_path.hpp"
 #include "toolpath/bridges.hpp"
@@ -27,6 +27,10 @@ struct FdmToolpathSettings {
   int skirts = 1;
   double skirt_distance = 6.0;  // mm from the first layer's outline
   BridgeSettings bridges;
+  // PrusaSlicer's overhangs (default on): the parts of perimeter loops over air
+  // (toolpath/overhangs.hpp) as overhang perimeters with the bridging flow; never on the
+  // first layer. Independent of bridges.enabled (no command-line switch sets that).
+  bool overhangs = true;
   unsigned threads = 0;
 };
 

@@ -817,3 +817,34 @@ TEST_CASE("per-feature accelerations: from a profile, M204 per feature and the d
     CHECK(!std::filesystem::exists(d.file("x.gcode")));
   }
 }
+
+TEST_CASE("overhangs: a sphere's lower half gets overhang perimeters, none with --overhangs 0, a bad value an error",
+          "[cli][gcode][overhang]") {
+  TempDir d;
+  // A sampled sphere (no arch or mushroom among the sample shapes): below its equator each
+  // layer reaches out beyond the one under it.
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "3000", "-o", d.file("s.ply")}).status == 0);
+  auto r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("s.gcode")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  std::string g = slurp(d.file("s.gcode"));
+  CHECK(g.find("\n;TYPE:Overhang perimeter\n") != std::string::npos);
+  CHECK(g.find("; overhangs = 1\n") != std::string::npos);
+  r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("off.gcode"), "--overhangs", "0"});
+  REQUIRE(r.status == 0);
+  g = slurp(d.file("off.gcode"));
+  CHECK(g.find(";TYPE:Overhang perimeter") == std::string::npos);
+  CHECK(g.find("; overhangs = 0\n") != std::string::npos);
+  // PrusaSlicer's key in a profile takes effect (not reported as ignored).
+  spit(d.file("p.ini"), "overhangs = 0\n");
+  r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("p.gcode"), "--load", d.file("p.ini")});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("overhangs") == std::string::npos);
+  CHECK(slurp(d.file("p.gcode")).find(";TYPE:Overhang perimeter") == std::string::npos);
+  r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("x.gcode"), "--overhangs", "maybe"});
+  CHECK(r.status == 1);
+  CHECK(r.err ==
+        "error: the argument ('maybe') for option '--overhangs' is invalid. Valid choices are 'on|off', 'yes|no', "
+        "'1|0' and 'true|false'\n");
+  CHECK_FALSE(std::filesystem::exists(d.file("x.gcode")));
+}

@@ -325,3 +325,75 @@ TEST_CASE("thick bridges: the thread's diameter as the HEIGHT comment on their p
     ++count;
   CHECK(count == 2);
 }
+
+namespace {
+
+// Two layers of the 20 mm square loop, the second cut at x = 110: its right side (20 mm) an
+// overhang run (a round thread of 0.4 mm), printed in place between the supported runs.
+std::vector<PrintLayer> loop_with_overhang() {
+  std::vector<PrintLayer> layers = two_squares();
+  ExtrusionPath loop = layers[1].paths[0];
+  loop.closed = false;
+  layers[1].paths.clear();
+  const std::vector<std::vector<Eigen::Vector2d>> runs = {
+      {{90, 90}, {110, 90}}, {{110, 90}, {110, 110}}, {{110, 110}, {90, 110}, {90, 90}}};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    ExtrusionPath p = loop;
+    p.points = runs[i];
+    p.travel_leaves_part = i == 0;
+    if (i == 1) p.role = PathRole::OverhangPerimeter, p.width = 0.4, p.round_bead = true;
+    layers[1].paths.push_back(p);
+  }
+  return layers;
+}
+
+}  // namespace
+
+TEST_CASE("overhang perimeters: their role, bridge speed and fan, the thread's height, in place in the loop",
+          "[gcode][overhang]") {
+  GcodeSettings g;
+  g.fan.min_fan_speed = g.fan.max_fan_speed = 40;  // the layer's fan at 40 %, bridges at 100 %
+  g.bridge_speed = 50;
+  g.cooling.slowdown_below_layer_time = 1000;  // every slowable move slowed as far as it goes
+  std::ostringstream out;
+  write_gcode(out, loop_with_overhang(), g);
+  const std::vector<std::string> l = lines_from(out.str(), ";TYPE:Overhang perimeter");
+  REQUIRE(l.size() > 8);
+  CHECK(l[1] == ";WIDTH:0.4");
+  CHECK(l[2] == ";HEIGHT:0.4");
+  // No travel (the run starts where the one before ended): the bridge fan, then the 20 mm
+  // at 50 mm/s, not slowed; then the layer's fan (40 % = S102) and the loop's rest.
+  CHECK(l[3] == "M106 S255 ; bridge fan 100 %");
+  CHECK(l[4].rfind("G1 X110 Y110 E", 0) == 0);
+  CHECK(l[4].find(" F3000") != std::string::npos);
+  CHECK(l[5] == "M106 S102 ; fan 40 %");
+  CHECK(l[6] == ";TYPE:External perimeter");
+  CHECK(l[8] == ";HEIGHT:0.2");
+  // E per mm of a round 0.4 mm thread: 0.4² / 1.75².
+  const auto e_of = [](const std::string& m) { return std::stod(m.substr(m.find(" E") + 2)); };
+  std::string previous;  // the second layer's last extrusion before the overhang
+  for (const std::string& m : lines_from(out.str(), ";Z:0.4")) {
+    if (m == ";TYPE:Overhang perimeter") break;
+    if (m.rfind("G1 X", 0) == 0 && m.find(" E") != std::string::npos) previous = m;
+  }
+  REQUIRE_FALSE(previous.empty());
+  CHECK(e_of(l[4]) - e_of(previous) == Approx(20.0 * 0.4 * 0.4 / (1.75 * 1.75)).margin(2e-5));
+}
+
+TEST_CASE("overhang perimeters: the estimate takes them at the bridge speed", "[gcode][overhang]") {
+  GcodeSettings g;
+  g.cooling.cooling = false;
+  g.bridge_speed = 60;
+  std::ostringstream fast, slow;
+  const double t_fast = write_gcode(fast, loop_with_overhang(), g).time_s;
+  g.bridge_speed = 10;
+  const double t_slow = write_gcode(slow, loop_with_overhang(), g).time_s;
+  // 20 mm at 10 instead of 60 mm/s (the accelerations at its ends aside).
+  CHECK(t_slow - t_fast == Approx(20.0 / 10.0 - 20.0 / 60.0).epsilon(0.1));
+  // The bridge speed moves nothing else: the plain loop's estimate does not change.
+  std::ostringstream a, b;
+  g.bridge_speed = 60;
+  const double plain_fast = write_gcode(a, two_squares(), g).time_s;
+  g.bridge_speed = 10;
+  CHECK(write_gcode(b, two_squares(), g).time_s == Approx(plain_fast));
+}
