@@ -365,9 +365,10 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
   const std::string head =
-      "warning: 146 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+      "warning: 145 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
       "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
+  CHECK(r.err.find(" overhangs,") == std::string::npos);  // the profile's overhangs = 1 is used
   const std::string g = slurp(d.file("b.gcode"));
   // The profile's start G-code with its placeholders and {if} blocks evaluated ...
   CHECK(g.find("\nM862.3 P \"MK3S\" ; printer model check\nM862.1 P0.4 ; nozzle diameter check\n") != std::string::npos);
@@ -630,17 +631,21 @@ TEST_CASE("an arch sliced to G-code: bridge lines across its gap at bridge_speed
   }
   CHECK(bridge_moves > 100);
   CHECK(across > 40.0 / 0.45);  // one every 0.45 mm over half of the 81 mm depth, or more
-  // Each run of bridge paths: the bridge fan right after the travel to it (no extrusion
-  // between), the layer's 35 % right after its last line.
+  // Each run of bridge paths (bridge infill, or an overhang run of a perimeter loop): the
+  // bridge fan right after the travel to it (no extrusion between), the layer's 35 % right
+  // after its last line.
+  const auto bridge_type = [&](std::size_t t) {
+    return g.compare(t, 21, "\n;TYPE:Bridge infill\n") == 0 || g.compare(t, 26, "\n;TYPE:Overhang perimeter\n") == 0;
+  };
   std::size_t runs = 0;
   for (std::size_t at = 0; (at = g.find("\nM106 S255 ; bridge fan 100 %\n", at)) != std::string::npos; ++at) {
     ++runs;
     const std::size_t type = g.rfind("\n;TYPE:", at);
-    CHECK(g.compare(type, 21, "\n;TYPE:Bridge infill\n") == 0);
+    CHECK(bridge_type(type));
     const std::size_t back = g.find("\nM106 S89 ; fan 35 %\n", at);
     REQUIRE(back != std::string::npos);
     for (std::size_t t = g.find("\n;TYPE:", at); t < back; t = g.find("\n;TYPE:", t + 1))
-      CHECK(g.compare(t, 21, "\n;TYPE:Bridge infill\n") == 0);  // nothing but bridges before the fan is back
+      CHECK(bridge_type(t));  // nothing but bridges before the fan is back
   }
   CHECK(runs >= 10);
   // The fan back at 35 % after every run, and once at layer 2 (the layers' own fan).
