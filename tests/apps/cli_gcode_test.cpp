@@ -374,9 +374,10 @@ TEST_CASE("a full PrusaSlicer configuration loads: its keys used or listed, its 
   REQUIRE(r.status == 0);
   // One warning lists what is not implemented, post_process among it.
   const std::string head =
-      "warning: 146 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
+      "warning: 145 PrusaSlicer setting(s) in the profiles are not implemented and were ignored "
       "(post_process among them: a profile runs no program): avoid_crossing_perimeters, ";
   CHECK(r.err.rfind(head, 0) == 0);
+  CHECK(r.err.find(" overhangs,") == std::string::npos);  // the profile's overhangs = 1 is used
   const std::string g = slurp(d.file("b.gcode"));
   // The profile's start G-code with its placeholders and {if} blocks evaluated ...
   CHECK(g.find("\nM862.3 P \"MK3S\" ; printer model check\nM862.1 P0.4 ; nozzle diameter check\n") != std::string::npos);
@@ -639,17 +640,21 @@ TEST_CASE("an arch sliced to G-code: bridge lines across its gap at bridge_speed
   }
   CHECK(bridge_moves > 100);
   CHECK(across > 40.0 / 0.45);  // one every 0.45 mm over half of the 81 mm depth, or more
-  // Each run of bridge paths: the bridge fan right after the travel to it (no extrusion
-  // between), the layer's 35 % right after its last line.
+  // Each run of bridge paths (bridge infill, or an overhang run of a perimeter loop): the
+  // bridge fan right after the travel to it (no extrusion between), the layer's 35 % right
+  // after its last line.
+  const auto bridge_type = [&](std::size_t t) {
+    return g.compare(t, 21, "\n;TYPE:Bridge infill\n") == 0 || g.compare(t, 26, "\n;TYPE:Overhang perimeter\n") == 0;
+  };
   std::size_t runs = 0;
   for (std::size_t at = 0; (at = g.find("\nM106 S255 ; bridge fan 100 %\n", at)) != std::string::npos; ++at) {
     ++runs;
     const std::size_t type = g.rfind("\n;TYPE:", at);
-    CHECK(g.compare(type, 21, "\n;TYPE:Bridge infill\n") == 0);
+    CHECK(bridge_type(type));
     const std::size_t back = g.find("\nM106 S89 ; fan 35 %\n", at);
     REQUIRE(back != std::string::npos);
     for (std::size_t t = g.find("\n;TYPE:", at); t < back; t = g.find("\n;TYPE:", t + 1))
-      CHECK(g.compare(t, 21, "\n;TYPE:Bridge infill\n") == 0);  // nothing but bridges before the fan is back
+      CHECK(bridge_type(t));  // nothing but bridges before the fan is back
   }
   CHECK(runs >= 10);
   // The fan back at 35 % after every run, and once at layer 2 (the layers' own fan).
@@ -809,4 +814,35 @@ TEST_CASE("per-feature accelerations: from a profile, M204 per feature and the d
        "error: --first-layer-acceleration: expected 0 (unchanged) or more mm/s², got nan\n"},
   };
   check_one_line_errors(d.file("b.ply"), d.file("x.gcode"), cases);
+}
+
+TEST_CASE("overhangs: a sphere's lower half gets overhang perimeters, none with --overhangs 0, a bad value an error",
+          "[cli][gcode][overhang]") {
+  TempDir d;
+  // A sampled sphere (no arch or mushroom among the sample shapes): below its equator each
+  // layer reaches out beyond the one under it.
+  REQUIRE(run_mlslice({"sample", "sphere", "-n", "3000", "-o", d.file("s.ply")}).status == 0);
+  auto r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("s.gcode")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  std::string g = slurp(d.file("s.gcode"));
+  CHECK(g.find("\n;TYPE:Overhang perimeter\n") != std::string::npos);
+  CHECK(g.find("; overhangs = 1\n") != std::string::npos);
+  r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("off.gcode"), "--overhangs", "0"});
+  REQUIRE(r.status == 0);
+  g = slurp(d.file("off.gcode"));
+  CHECK(g.find(";TYPE:Overhang perimeter") == std::string::npos);
+  CHECK(g.find("; overhangs = 0\n") != std::string::npos);
+  // PrusaSlicer's key in a profile takes effect (not reported as ignored).
+  spit(d.file("p.ini"), "overhangs = 0\n");
+  r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("p.gcode"), "--load", d.file("p.ini")});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("overhangs") == std::string::npos);
+  CHECK(slurp(d.file("p.gcode")).find(";TYPE:Overhang perimeter") == std::string::npos);
+  r = run_mlslice({"slice", d.file("s.ply"), "-o", d.file("x.gcode"), "--overhangs", "maybe"});
+  CHECK(r.status == 1);
+  CHECK(r.err ==
+        "error: the argument ('maybe') for option '--overhangs' is invalid. Valid choices are 'on|off', 'yes|no', "
+        "'1|0' and 'true|false'\n");
+  CHECK_FALSE(std::filesystem::exists(d.file("x.gcode")));
 }
