@@ -241,7 +241,8 @@ std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane&
 // plane's side, is past the rounding: its loops, moved onto this plane, say which of this
 // plane's contours are the part's (each loop followed, at kFaceFollow of its probes
 // within kLoopMatchFactor h, by a contour of its own; a sloped wall moves by its slope
-// times the distance between the planes, within that). The others are left out. Returns
+// times the distance between the planes, within that). The others, if they lie on none of
+// this plane's loops, are left out. Returns
 // whether every such loop found its contour; then `contours` holds those only and `zeta`
 // is their count. The paper's route does the same with its degenerate regions' boundaries
 // (use_region_boundaries).
@@ -256,7 +257,8 @@ bool loop_follows_contour(const LevelLoop& l, const Contour& c, double h) {
 }
 
 bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
-                                  double zs, std::vector<Contour>& contours, int& zeta, double& face) {
+                                  double zs, const std::vector<LevelLoop>& here, std::vector<Contour>& contours,
+                                  int& zeta, double& face) {
   const double h = surface.h();
   const auto& faces = comb.flat_heights;
   const auto nearest = std::min_element(faces.begin(), faces.end(),
@@ -274,6 +276,13 @@ bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSu
       if (!taken[k] && loop_follows_contour(l, contours[k], h)) taken[k] = found = true;
     if (!found) return false;
   }
+  // Only a contour on none of this plane's own loops is the rounding's (a part that starts
+  // or ends between the two planes has its loops here: measured on Debian's example018,
+  // letters ending 0.6 h past a layer 0.8 h over a face).
+  for (std::size_t k = 0; k < contours.size(); ++k)
+    if (!taken[k] &&
+        std::any_of(here.begin(), here.end(), [&](const LevelLoop& l) { return loop_near_contour(l, contours[k], h); }))
+      return false;
   std::vector<Contour> kept;
   for (std::size_t k = 0; k < contours.size(); ++k)
     if (taken[k]) kept.push_back(std::move(contours[k]));
@@ -506,7 +515,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       if (static_cast<int>(again.size()) == layer.zeta) {
         layer.status = LayerStatus::Recovered;
         w << "; recovered";
-      } else if (keep_contours_past_flat_face(*comb, surface, f, zs, past_face, face_zeta, face)) {
+      } else if (keep_contours_past_flat_face(*comb, surface, f, zs, loops, past_face, face_zeta, face)) {
         layer.status = LayerStatus::Recovered;
         w << "; " << again.size() << " with seeds all along the loops; recovered next to the flat face at z = " << face
           << ": the " << face_zeta << " contour(s) the surface has " << kFaceReach << " h past it kept, "
