@@ -141,3 +141,24 @@ TEST_CASE("combinatorial surface: two shapes in one cloud are two components",
   CHECK(c->levels->loops(0.0).size() == 2);
   CHECK(c->levels->loops(0.0)[0].component != c->levels->loops(0.0)[1].component);
 }
+
+TEST_CASE("combinatorial surface: the flat faces across the height are found, and no others", "[combinatorial]") {
+  // The box (20 x 16 x 12, centred) has its flat faces at z = ±6; its vertical faces put
+  // rows of vertices at every grid plane's height but no triangle flat (the header). The
+  // sphere and the flat torus (whose top and bottom circles are degenerate, not faces)
+  // have none.
+  for (const ShapeKind kind : {ShapeKind::Box, ShapeKind::BoxWithHole, ShapeKind::Sphere, ShapeKind::TorusFlat}) {
+    CAPTURE(shape_name(kind));
+    const auto s = test::sampled_surface(kind, 20000);
+    const auto c = analyse_combinatorial(*s.surface, HeightFunction{}, CombinatorialOptions{});
+    const bool boxed = kind == ShapeKind::Box || kind == ShapeKind::BoxWithHole;
+    if (!boxed) {
+      CHECK(c->flat_heights.empty());
+      continue;
+    }
+    REQUIRE(c->flat_heights.size() == 2);
+    const BoundingBox b = s.shape->bounds();
+    CHECK(std::abs(c->flat_heights.front() - b.min.z()) < 1e-3 * s.h);
+    CHECK(std::abs(c->flat_heights.back() - b.max.z()) < 1e-3 * s.h);
+  }
+}
