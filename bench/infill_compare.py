@@ -15,6 +15,9 @@ With --stl, PrusaSlicer slices that mesh and mlslice a sample of it (bench/corpu
 """
 import argparse, math, os, shlex, struct, subprocess, sys, tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from role_length import extruding_moves  # noqa: E402  (the same G-code reading)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MLSLICE = os.path.join(ROOT, "build", "bin", "mlslice")
 CORPUS = os.path.join(ROOT, "build", "bin", "mlslice_corpus")
@@ -29,37 +32,10 @@ PRUSA_WIDTHS = ["--infill-overlap", "25%", "--extrusion-width", "0.45", "--first
 
 def infill_per_layer(path):
     """{z: XY length (mm) of the extruding moves of ;TYPE:Internal infill} of a G-code file."""
-    out, x, y, e, z, relative, infill = {}, 0.0, 0.0, 0.0, 0.0, False, False
-    with open(path) as f:
-        for line in f:
-            line = line.split(";", 1)[0].strip() if not line.startswith(";") else line.strip()
-            if line.startswith(";Z:"):
-                z = round(float(line[3:]), 3)
-            elif line.startswith(";TYPE:"):
-                infill = line == ";TYPE:Internal infill"
-            elif line in ("M83",):
-                relative = True
-            elif line in ("M82",):
-                relative = False
-            elif line.startswith("G92"):
-                for w in line.split()[1:]:
-                    if w[0] == "E":
-                        e = float(w[1:])
-            elif line.startswith(("G1 ", "G0 ")):
-                nx, ny, ne = x, y, None
-                for w in line.split()[1:]:
-                    if w[0] == "X":
-                        nx = float(w[1:])
-                    elif w[0] == "Y":
-                        ny = float(w[1:])
-                    elif w[0] == "E":
-                        ne = float(w[1:])
-                extrudes = ne is not None and (ne > 0 if relative else ne > e)
-                if ne is not None and not relative:
-                    e = ne
-                if infill and extrudes:
-                    out[z] = out.get(z, 0.0) + math.hypot(nx - x, ny - y)
-                x, y = nx, ny
+    out = {}
+    for z, role, length in extruding_moves(path):
+        if role == "Internal infill" and length is not None:
+            out[z] = out.get(z, 0.0) + length
     return out
 
 

@@ -10,15 +10,18 @@ Moves count where they extrude: E above the last E (absolute, G92 resets it) or 
 import argparse, math, sys
 
 
-def role_lengths(path):
-    """{type: [XY length in mm, blocks]} of the extruding moves of a G-code file."""
-    out, x, y, e, relative, role = {}, 0.0, 0.0, 0.0, False, None
+def extruding_moves(path):
+    """The extruding moves of a G-code file, in order, as (z, role, XY length in mm); a role
+    switch (;TYPE:) as (z, role, None)."""
+    x, y, e, z, relative, role = 0.0, 0.0, 0.0, 0.0, False, None
     with open(path) as f:
         for raw in f:
             line = raw.strip() if raw.startswith(";") else raw.split(";", 1)[0].strip()
-            if line.startswith(";TYPE:"):
+            if line.startswith(";Z:"):
+                z = round(float(line[3:]), 3)
+            elif line.startswith(";TYPE:"):
                 role = line[6:]
-                out.setdefault(role, [0.0, 0])[1] += 1
+                yield z, role, None
             elif line == "M83":
                 relative = True
             elif line == "M82":
@@ -40,8 +43,19 @@ def role_lengths(path):
                 if ne is not None and not relative:
                     e = ne
                 if extrudes and role is not None:
-                    out[role][0] += math.hypot(nx - x, ny - y)
+                    yield z, role, math.hypot(nx - x, ny - y)
                 x, y = nx, ny
+
+
+def role_lengths(path):
+    """{type: [XY length in mm, blocks]} of the extruding moves of a G-code file."""
+    out = {}
+    for _, role, length in extruding_moves(path):
+        entry = out.setdefault(role, [0.0, 0])
+        if length is None:
+            entry[1] += 1
+        else:
+            entry[0] += length
     return out
 
 
