@@ -134,6 +134,8 @@ struct CombinatorialAnalysis {
 
 // A face: this many flat triangles at one height (a face of a few grid cells).
 constexpr std::size_t kFlatFaceTriangles = 16;
+// Flat: within this (in h). The vertices on a face lie on it to rounding (about 1e-15 of
+// the coordinates); a curved or sloped patch differs by far more across a triangle.
 constexpr double kFlatFaceTolerance = 1e-9;
 
 std::shared_ptr<const CombinatorialAnalysis> analyse_combinatorial(const MlsSurface& surface, const HeightFunction& f,

@@ -306,6 +306,7 @@ void densify_contour(const Contour& c, double step, std::vector<Eigen::Vector3d>
 double distance_to_contour(const Contour& c, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
   const std::size_t n = c.points.size();
+  if (n == 0) return best;
   if (n == 1) return (c.points[0] - p).norm();
   const std::size_t segments = c.status == ContourStatus::Closed ? n : n - 1;
   for (std::size_t i = 0; i < segments; ++i) best = std::min(best, distance_to_segment(c.points[i], c.points[(i + 1) % n], p));

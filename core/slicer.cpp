@@ -239,18 +239,23 @@ std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane&
 // wobbles too (measured: the corpus's chamfered block 0.25 h above its bottom face, 3 loops
 // and 4 contours for the part's 2). The plane kFaceReach h beyond the face, on this
 // plane's side, is past the rounding: its loops, moved onto this plane, say which of this
-// plane's contours are the part's (each loop followed, at kFaceFollow of its probes
-// within kLoopMatchFactor h, by a contour of its own; a sloped wall moves by its slope
-// times the distance between the planes, within that). The others, if they lie on none of
-// this plane's loops, are left out. Returns
-// whether every such loop found its contour; then `contours` holds those only and `zeta`
-// is their count. The paper's route does the same with its degenerate regions' boundaries
-// (use_region_boundaries).
+// plane's contours are the part's (each loop followed, at kFaceFollow of kFaceProbes
+// probes within kLoopMatchFactor h, by a contour of its own; a sloped wall moves by its
+// slope times the distance between the planes, within that). The rung declines (returns
+// false) where a loop finds no contour, where a contour it would leave out lies on one of
+// this plane's own loops (a part starting or ending between the planes), where the plane
+// lies on the face itself (which side is the part's is not known there) and where another
+// flat face lies between the face and the plane beyond. Otherwise `contours` holds the
+// followed contours only, and `zeta` their count (the count h past the face). The paper's
+// route does the like with its degenerate regions' boundaries (use_region_boundaries).
 constexpr double kFaceReach = 1.0;
 constexpr double kFaceFollow = 0.9;
+constexpr std::size_t kFaceProbes = 16;
+// Closer to a face than this (in h) a plane is on it, with no side.
+constexpr double kOnFace = 1e-6;
 
 bool loop_follows_contour(const LevelLoop& l, const Contour& c, double h) {
-  const std::vector<std::size_t> probes = spread_indices(l.points.size(), 16);
+  const std::vector<std::size_t> probes = spread_indices(l.points.size(), kFaceProbes);
   std::size_t near = 0;
   for (const std::size_t i : probes) near += distance_to_contour(c, l.points[i]) < kLoopMatchFactor * h;
   return !probes.empty() && static_cast<double>(near) >= kFaceFollow * static_cast<double>(probes.size());
@@ -264,8 +269,11 @@ bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSu
   const auto nearest = std::min_element(faces.begin(), faces.end(),
                                         [&](double a, double b) { return std::abs(a - zs) < std::abs(b - zs); });
   if (nearest == faces.end() || !(std::abs(*nearest - zs) < kFaceReach * h)) return false;
+  if (std::abs(*nearest - zs) < kOnFace * h) return false;
   face = *nearest;
   const double beyond = face + std::copysign(kFaceReach * h, zs - face);
+  for (const double other : faces)
+    if (other != face && (other - face) * (other - beyond) <= 0) return false;
   std::vector<LevelLoop> loops = level_loops(comb, surface, beyond);
   for (LevelLoop& l : loops)
     for (Eigen::Vector3d& p : l.points) p = f.onto(p, zs);
@@ -278,7 +286,7 @@ bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSu
   }
   // Only a contour on none of this plane's own loops is the rounding's (a part that starts
   // or ends between the two planes has its loops here: measured on Debian's example018,
-  // letters ending 0.6 h past a layer 0.8 h over a face).
+  // letters ending between a layer and the plane h past the face below it).
   for (std::size_t k = 0; k < contours.size(); ++k)
     if (!taken[k] &&
         std::any_of(here.begin(), here.end(), [&](const LevelLoop& l) { return loop_near_contour(l, contours[k], h); }))

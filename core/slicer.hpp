@@ -47,7 +47,8 @@ struct Layer {
   double z = 0.0;         // the requested height
   double z_sliced = 0.0;  // the height sliced (put through saddles, or moved off a critical height: slicer.cpp)
   int saddles = 0;        // non-degenerate saddles on the plane, marched through (paper Figure 5)
-  int zeta = 0;           // ζ(z_sliced) from the Reeb graph
+  int zeta = 0;           // ζ(z_sliced) from the Reeb graph or the combinatorial surface; for a layer the
+                          // flat-face rung recovered, the count h past the face (its warning says so)
   LayerStatus status = LayerStatus::Ok;
   std::vector<SliceContour> contours;
   std::size_t vertices = 0;
