@@ -20,6 +20,7 @@ add_executable(mlslice_core_tests
   core/critical_entities_test.cpp
   core/mls_evaluate_test.cpp
   core/mls_kernel_test.cpp
+  core/mls_surface_test.cpp
   core/mls_projection_test.cpp
   core/morse_analysis_test.cpp
   core/noise_estimate_test.cpp
