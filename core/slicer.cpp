@@ -245,8 +245,9 @@ std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane&
 // false) where a loop finds no contour, where a contour it would leave out lies on one of
 // this plane's own loops (a part starting or ending between the planes), where the plane
 // lies on the face itself (which side is the part's is not known there) and where another
-// flat face lies between the face and the plane beyond. Otherwise `contours` holds the
-// followed contours only, and `zeta` their count (the count h past the face). The paper's
+// flat face lies between the face and the plane beyond, and then leaves `contours` as it
+// was. Otherwise `contours` holds the followed contours only, and `zeta` their count (the
+// count h past the face). The paper's
 // route does the like with its degenerate regions' boundaries (use_region_boundaries).
 constexpr double kFaceReach = 1.0;
 constexpr double kFaceFollow = 0.9;
@@ -517,18 +518,18 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       if (bridged > 0)
         w << "; " << bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
       if (raw > 0) w << " (" << raw << " of them as the combinatorial surface's loop, within a grid cell of it)";
-      std::vector<Contour> past_face = again;
+      const std::size_t before_face = again.size();
       int face_zeta = 0;
       double face = 0.0;
       if (static_cast<int>(again.size()) == layer.zeta) {
         layer.status = LayerStatus::Recovered;
         w << "; recovered";
-      } else if (keep_contours_past_flat_face(*comb, surface, f, zs, loops, past_face, face_zeta, face)) {
+      } else if (keep_contours_past_flat_face(*comb, surface, f, zs, loops, again, face_zeta, face)) {
+        // (`again` is changed only where the rung holds.)
         layer.status = LayerStatus::Recovered;
-        w << "; " << again.size() << " with seeds all along the loops; recovered next to the flat face at z = " << face
+        w << "; " << before_face << " with seeds all along the loops; recovered next to the flat face at z = " << face
           << ": the " << face_zeta << " contour(s) the surface has " << kFaceReach << " h past it kept, "
-          << again.size() - past_face.size() << " of the face's rounding left out (ζ taken there)";
-        again = std::move(past_face);
+          << before_face - again.size() << " of the face's rounding left out (ζ taken there)";
         layer.zeta = face_zeta;
       } else {
         layer.status = LayerStatus::Mismatch;
