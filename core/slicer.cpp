@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/bias_correction.hpp"
+#include "core/loop_recovery.hpp"
 #include "core/parallel_for.hpp"
 #include "core/point_in_polygon.hpp"
 #include "core/polygon_crossing.hpp"
@@ -52,13 +53,6 @@ std::string to_string(LayerStatus status) {
 static_assert(kCoverSlab == kEventBand, "the coverage slab is the near-event band (core/sample_coverage.hpp)");
 
 namespace {
-
-// Dense recovery seeds along a loop: a quarter h apart, finer than the 0.5 h within which
-// march_from_seeds takes a seed as already marched.
-constexpr double kLoopSeedStep = 0.25;
-// A marched contour and a loop are the same where they come within this many h: the loop
-// lies within a grid cell (0.75 h) of the zero set, the contour on it.
-constexpr double kLoopMatchFactor = 1.0;
 
 // The combinatorial surface, when ζ comes from it (core/morse_analysis.hpp, ZetaSource).
 const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
@@ -108,139 +102,13 @@ void note_pockets(const std::vector<Eigen::Vector3d>& pockets, Layer& layer) {
   layer.warnings.push_back(w.str());
 }
 
-// Seeds along every loop, about a quarter h apart (recovery: a loop whose first point
-// refined onto a neighbouring contour gets another chance from each of them).
-std::vector<Eigen::Vector3d> dense_loop_seeds(const std::vector<LevelLoop>& loops, double h) {
-  std::vector<Eigen::Vector3d> seeds;
-  for (const LevelLoop& l : loops) {
-    double along = 0.0;
-    for (std::size_t i = 0; i < l.points.size(); ++i) {
-      if (i > 0) along += (l.points[i] - l.points[i - 1]).norm();
-      if (i == 0 || along >= kLoopSeedStep * h) {
-        seeds.push_back(l.points[i]);
-        along = 0.0;
-      }
-    }
-  }
-  return seeds;
-}
-
-// Whether a marched contour passes near the loop (within kLoopMatchFactor h at one of 16
-// points along it).
-bool loop_near_contour(const LevelLoop& l, const Contour& c, double h) {
-  const std::size_t stride = std::max<std::size_t>(1, l.points.size() / 16);
-  for (std::size_t i = 0; i < l.points.size(); i += stride)
-    if (distance_to_contour(c, l.points[i]) < kLoopMatchFactor * h) return true;
-  return false;
-}
-
-// A loop marching did not follow (it broke off where the MLS zero set has a gap wider than
-// its leaps, at a corner of three faces next to a flat face, measured on the corpus's
-// low-poly knob 0.55 mm above the grip's underside), taken point by point onto plane ∩
-// surface: each loop point refined within the plane (refine_on_plane), kept where it
-// lands within kBridgeReach h of the loop point (the loop lies within a grid cell,
-// 0.75 h, of the zero set), left out elsewhere (a chord joins its refined neighbours: a
-// loop point kept beside refined ones makes a jagged, self-crossing polygon). A loop is taken only if at
-// least kBridgeRefined of its points refine so, and it is at least kBridgeMinLength h
-// long: the combinatorial surface's loops with no MLS zero set under them (between the
-// letters of a text, a few cells across) refine nowhere or are short, and are left out.
-constexpr double kBridgeReach = 1.0;
-constexpr double kBridgeRefined = 0.7;
-constexpr double kBridgeMinLength = 8.0;
-
-constexpr std::size_t kBridgeMinPoints = 8;  // a loop of fewer points is no outline to follow
-
-bool bridge_loop(const MlsSurface& surface, const SlicePlane& plane, const LevelLoop& l, Contour& out, bool& raw) {
-  const double h = surface.h();
-  if (l.length < kBridgeMinLength * h || l.points.size() < kBridgeMinPoints) return false;
-  out = Contour{};
-  std::size_t refined = 0;
-  std::vector<std::pair<std::size_t, Eigen::Vector3d>> grads;  // at the refined points
-  std::size_t last = 0;                                        // the loop point of the last refined point kept
-  for (const Eigen::Vector3d& p : l.points) {
-    const PlanePoint q = refine_on_plane(surface, plane, p);
-    const bool on = q.status == PlanePointStatus::Ok && (q.x - p).norm() < kBridgeReach * h;
-    if (!on) continue;  // the chord between its refined neighbours crosses the gap
-    ++refined;
-    // A refined point behind the last one along the loop (Newton within the plane moves
-    // each point to the zero set across it, not along it) would fold the polygon back.
-    if (!out.points.empty() && (q.x - out.points.back()).dot(p - l.points[last]) <= 0) continue;
-    last = static_cast<std::size_t>(&p - l.points.data());
-    grads.emplace_back(out.points.size(), q.grad);
-    out.points.push_back(q.x);
-  }
-  if (static_cast<double>(refined) < kBridgeRefined * static_cast<double>(l.points.size())) return false;
-  // The loops' orientation is the grid's, not the marching's: turned, where needed, to run
-  // along t = d × ∇g as marched contours do (core/contour_march.hpp: counter-clockwise
-  // around outer boundaries).
-  const std::size_t n = out.points.size();
-  double along = 0.0;
-  for (const auto& [i, g] : grads)
-    along += (out.points[(i + 1) % n] - out.points[(i + n - 1) % n]).dot(plane.f.d.cross(g));
-  if (along < 0) std::reverse(out.points.begin(), out.points.end());
-  // Where the refined points fold over one another (two branches of the zero set within
-  // reach of the same loop points, at a gap), the loop itself: a level set of the
-  // combinatorial surface, a simple polygon within a grid cell of the zero set.
-  Eigen::Vector3d u, v;
-  plane.f.frame(u, v);
-  std::vector<Eigen::Vector2d> flat;
-  for (const Eigen::Vector3d& p : out.points) flat.emplace_back(p.dot(u), p.dot(v));
-  raw = polygons_cross({flat});
-  if (raw) {
-    out.points.clear();
-    for (const Eigen::Vector3d& p : l.points) out.points.push_back(plane.f.onto(p, plane.height));
-    if (along < 0) std::reverse(out.points.begin(), out.points.end());
-  }
-  out.status = ContourStatus::Closed;
-  for (std::size_t i = 0; i < out.points.size(); ++i)
-    out.length += (out.points[(i + 1) % out.points.size()] - out.points[i]).norm();
-  return true;
-}
-
-// Every loop of at least kBridgeMinLength h that no contour of `contours` follows, bridged
-// (bridge_loop) and appended to `contours` unless it crosses one of them (a loop point
-// left off the zero set can put it across a neighbour); returns how many.
-std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane& plane,
-                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours,
-                                    std::size_t& raw_loops) {
-  raw_loops = 0;
-  const double h = surface.h();
-  Eigen::Vector3d u, v;
-  plane.f.frame(u, v);
-  auto flat = [&](const Contour& c) {
-    std::vector<Eigen::Vector2d> q;
-    for (const Eigen::Vector3d& p : c.points) q.emplace_back(p.dot(u), p.dot(v));
-    return q;
-  };
-  std::vector<std::vector<Eigen::Vector2d>> in_plane;
-  for (const Contour& c : contours) in_plane.push_back(flat(c));
-  const bool crossing_before = polygons_cross(in_plane);
-  std::vector<Contour> bridged;
-  for (const LevelLoop& l : loops) {
-    if (std::any_of(contours.begin(), contours.end(), [&](const Contour& c) { return loop_near_contour(l, c, h); }))
-      continue;
-    Contour c;
-    bool raw = false;
-    if (!bridge_loop(surface, plane, l, c, raw)) continue;
-    raw_loops += raw;
-    in_plane.push_back(flat(c));
-    if (!crossing_before && polygons_cross(in_plane)) {
-      in_plane.pop_back();
-      continue;
-    }
-    bridged.push_back(std::move(c));
-  }
-  for (Contour& c : bridged) contours.push_back(std::move(c));
-  return bridged.size();
-}
-
 // Next to a flat face the MLS surface rounds the face's edge over about h, and the
 // combinatorial surface's loops and the marched contours there count the rounding's
 // wobbles too (measured: the corpus's chamfered block 0.25 h above its bottom face, 3 loops
 // and 4 contours for the part's 2). The plane kFaceReach h beyond the face, on this
 // plane's side, is past the rounding: its loops, moved onto this plane, say which of this
-// plane's contours are the part's (each loop followed, at kFaceFollow of kFaceProbes
-// probes within kLoopMatchFactor h, by a contour of its own; a sloped wall moves by its
+// plane's contours are the part's (each loop followed by a contour of its own,
+// loop_follows_contour; a sloped wall moves by its
 // slope times the distance between the planes, within that). The rung declines (returns
 // false) where a loop finds no contour, where a contour it would leave out lies on one of
 // this plane's own loops (a part starting or ending between the planes), where the plane
@@ -250,17 +118,8 @@ std::size_t bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane&
 // count h past the face). The paper's
 // route does the like with its degenerate regions' boundaries (use_region_boundaries).
 constexpr double kFaceReach = 1.0;
-constexpr double kFaceFollow = 0.9;
-constexpr std::size_t kFaceProbes = 16;
 // Closer to a face than this (in h) a plane is on it, with no side.
 constexpr double kOnFace = 1e-6;
-
-bool loop_follows_contour(const LevelLoop& l, const Contour& c, double h) {
-  const std::vector<std::size_t> probes = spread_indices(l.points.size(), kFaceProbes);
-  std::size_t near = 0;
-  for (const std::size_t i : probes) near += distance_to_contour(c, l.points[i]) < kLoopMatchFactor * h;
-  return !probes.empty() && static_cast<double>(near) >= kFaceFollow * static_cast<double>(probes.size());
-}
 
 bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
                                   double zs, const std::vector<LevelLoop>& here, std::vector<Contour>& contours,
@@ -318,6 +177,15 @@ std::string loop_disagreement(const std::vector<LevelLoop>& loops, const std::ve
     w << "; a contour near (" << p.x() << ", " << p.y() << ", " << p.z() << ") lies on no loop of the surface";
   }
   return w.str();
+}
+
+// Whether the combinatorial surface's count is ζ a band (kEventBand h) below and above the
+// plane too: no event where the grid could have put it on the wrong side of the plane
+// (split_merged_contours takes short loops only then).
+bool count_is_settled(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs, int zeta) {
+  const double band = kEventBand * surface.h();
+  return static_cast<int>(level_loops(c, surface, zs - band).size()) == zeta &&
+         static_cast<int>(level_loops(c, surface, zs + band).size()) == zeta;
 }
 
 // Within kEventBand h of a change in the combinatorial surface's count, a layer is
@@ -513,14 +381,15 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
       w << "; recovered with seeds all along the loops";
     } else {
       const std::size_t marched = again.size();
-      std::size_t raw = 0;
-      const std::size_t bridged = bridge_unfollowed_loops(surface, plane, loops, again, raw);
-      if (bridged > 0)
-        w << "; " << bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
-      if (raw > 0) w << " (" << raw << " of them as the combinatorial surface's loop, within a grid cell of it)";
+      const BridgeCount bridged = bridge_unfollowed_loops(surface, plane, loops, again);
+      if (bridged.bridged > 0)
+        w << "; " << bridged.bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
+      if (bridged.as_loop > 0)
+        w << " (" << bridged.as_loop << " of them as the combinatorial surface's loop, within a grid cell of it)";
       const std::size_t before_face = again.size();
       int face_zeta = 0;
       double face = 0.0;
+      SplitCount split;
       if (static_cast<int>(again.size()) == layer.zeta) {
         layer.status = LayerStatus::Recovered;
         w << "; recovered";
@@ -531,10 +400,18 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
           << ": the " << face_zeta << " contour(s) the surface has " << kFaceReach << " h past it kept, "
           << before_face - again.size() << " of the face's rounding left out (ζ taken there)";
         layer.zeta = face_zeta;
+      } else if (static_cast<int>(again.size()) < layer.zeta &&
+                 (split = split_merged_contours(surface, plane, loops, layer.zeta, again,
+                                                count_is_settled(*comb, surface, zs, layer.zeta)))
+                         .split > 0) {
+        layer.status = LayerStatus::Recovered;
+        w << "; recovered: " << split.split << " contour(s) following " << split.loops_taken
+          << " loops (joined across a gap narrower than the kernel) replaced by those loops";
+        if (split.as_loop > 0) w << " (" << split.as_loop << " of them as the loop itself, within a grid cell of it)";
       } else {
         layer.status = LayerStatus::Mismatch;
-        w << "; " << marched << " with seeds all along the loops" << (bridged > 0 ? " (before the bridged)" : "")
-          << loop_disagreement(loops, again, h);
+        w << "; " << marched << " with seeds all along the loops"
+          << (bridged.bridged > 0 ? " (before the bridged)" : "") << loop_disagreement(loops, again, h);
       }
     }
     layer.warnings.push_back(w.str());
