@@ -19,12 +19,9 @@ constexpr double kLoopSeedStep = 0.25;
 constexpr double kFollowShare = 0.9;
 // bridge_loop: a loop point is kept where it refines within kBridgeReach h of itself (the
 // loop lies within a grid cell, 0.75 h, of the zero set); a loop is taken only if at least
-// kBridgeRefined of its points refine so and it is at least kBridgeMinLength h long (the
-// combinatorial surface's loops with no MLS zero set under them, between the letters of a
-// text, a few cells across, refine nowhere or are short).
+// kBridgeRefined of its points refine so and it is at least kBridgeMinLength h long.
 constexpr double kBridgeReach = 1.0;
 constexpr double kBridgeRefined = 0.7;
-constexpr double kBridgeMinLength = 8.0;
 constexpr std::size_t kBridgeMinPoints = 8;  // a loop of fewer points is no outline to follow
 
 std::size_t probes_near(const LevelLoop& l, const Contour& c, double h) {

@@ -23,6 +23,10 @@ namespace mlslice {
 constexpr double kLoopMatchFactor = 1.0;
 // Points along a loop at which it is compared with a contour.
 constexpr std::size_t kLoopProbes = 16;
+// A loop shorter than this many h is no outline to bridge: the combinatorial surface's
+// loops with no MLS zero set under them (between the letters of a text, a few cells
+// across) and the wobbles of a flat face's rounding are that short.
+constexpr double kBridgeMinLength = 8.0;
 
 // Seeds along every loop, a quarter h apart: finer than the 0.5 h within which
 // march_from_seeds takes a seed as already marched, so a loop whose first point refined

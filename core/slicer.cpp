@@ -121,19 +121,92 @@ constexpr double kFaceReach = 1.0;
 // Closer to a face than this (in h) a plane is on it, with no side.
 constexpr double kOnFace = 1e-6;
 
-bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
-                                  double zs, const std::vector<LevelLoop>& here, std::vector<Contour>& contours,
-                                  int& zeta, double& face) {
-  const double h = surface.h();
+// Whether the combinatorial surface's count is ζ a band (kEventBand h) below and above the
+// plane too: no event where the grid could have put it on the wrong side of the plane
+// (split_merged_contours takes short loops only then).
+bool count_is_settled(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs, int zeta) {
+  const double band = kEventBand * surface.h();
+  return static_cast<int>(level_loops(c, surface, zs - band).size()) == zeta &&
+         static_cast<int>(level_loops(c, surface, zs + band).size()) == zeta;
+}
+
+// The flat face within kFaceReach h of the plane zs, and the plane `beyond` kFaceReach h
+// past it on zs's side; false where there is none, the plane lies on it (kOnFace) or
+// another flat face lies between the face and `beyond`.
+bool flat_face_within_reach(const CombinatorialAnalysis& comb, double zs, double h, double& face, double& beyond) {
   const auto& faces = comb.flat_heights;
   const auto nearest = std::min_element(faces.begin(), faces.end(),
                                         [&](double a, double b) { return std::abs(a - zs) < std::abs(b - zs); });
   if (nearest == faces.end() || !(std::abs(*nearest - zs) < kFaceReach * h)) return false;
   if (std::abs(*nearest - zs) < kOnFace * h) return false;
   face = *nearest;
-  const double beyond = face + std::copysign(kFaceReach * h, zs - face);
+  beyond = face + std::copysign(kFaceReach * h, zs - face);
   for (const double other : faces)
     if (other != face && (other - face) * (other - beyond) <= 0) return false;
+  return true;
+}
+
+// Within kFaceReach h of a flat face, where marching from one seed per loop did not give
+// ζ: there the MLS surface rounds the face's edge, and the loops and the contours count
+// and follow the rounding. The contours marched on the plane h past the face (as many as
+// its loops there), moved onto this plane, are the layer's, and their count its ζ. Exact
+// on walls square to the face; the paper's route takes the face's boundary the same way
+// (use_region_boundaries). Measured on the sampled box with a hole at 100k points (h =
+// 0.29 mm), 0.05 mm above its bottom face: 3 loops and, with seeds all along them, 3
+// contours that were none of the box's (resin IoU 0.006 against PrusaSlicer's); on the
+// sampled arch (tests/data/bridge) 0.05 mm under its ceiling, the two legs marched as one
+// contour, and split along the loops they were the rounding's, 14 mm too wide each.
+// Declines where the count h past the face is not settled there (count_is_settled: that
+// plane is next to another event, measured on Debian's example018, whose cubes' bottom
+// faces, 0.5 mm under a layer 1 h under a cylinder's bottom face, are no flat face of
+// the combinatorial surface), where such a contour has no loop of this plane near it (a part starting between
+// the two planes), and where a loop of this plane at least kBridgeMinLength h long has no
+// such contour within 2 h (a part ending between them). A shorter loop with none is
+// left out: the rounding's wobble on the face (measured: loops in the middle of a coarse
+// box's bottom face, farther than h from its outline); a small part ending between the
+// planes would leave its samples far from every contour and the layer `uncovered` (below).
+bool take_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
+                                  double zs, const std::vector<LevelLoop>& here, const MarchOptions& march,
+                                  std::vector<Contour>& contours, int& zeta, double& face) {
+  const double h = surface.h();
+  double beyond = 0.0;
+  if (!flat_face_within_reach(comb, zs, h, face, beyond)) return false;
+  const std::vector<LevelLoop> past = level_loops(comb, surface, beyond);
+  if (past.empty() || !count_is_settled(comb, surface, beyond, static_cast<int>(past.size()))) return false;
+  const SlicePlane plane(f, beyond);
+  std::vector<Eigen::Vector3d> seeds;
+  for (const LevelLoop& l : past) seeds.push_back(l.points.front());
+  int open = 0;
+  std::vector<Eigen::Vector3d> dropped;
+  std::vector<Contour> taken = march_from_seeds(surface, plane, seeds, march, open);
+  drop_artefact_contours(surface, taken, dropped);
+  if (taken.size() != past.size()) {
+    taken = march_from_seeds(surface, plane, dense_loop_seeds(past, h), march, open);
+    drop_artefact_contours(surface, taken, dropped);
+  }
+  if (taken.size() != past.size()) return false;
+  for (Contour& c : taken)
+    for (Eigen::Vector3d& p : c.points) p = f.onto(p, zs);
+  for (const Contour& c : taken)
+    if (std::none_of(here.begin(), here.end(), [&](const LevelLoop& l) { return loop_near_contour(l, c, h); }))
+      return false;
+  // (The rounding insets this plane's loops by up to about h from the outline h past the
+  // face: measured 0.05 h over the sampled box's bottom face, more than h all round.)
+  for (const LevelLoop& l : here)
+    if (!(l.length < kBridgeMinLength * h) &&
+        std::none_of(taken.begin(), taken.end(), [&](const Contour& c) { return loop_near_contour(l, c, 2.0 * h); }))
+      return false;
+  contours = std::move(taken);
+  zeta = static_cast<int>(contours.size());
+  return true;
+}
+
+bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
+                                  double zs, const std::vector<LevelLoop>& here, std::vector<Contour>& contours,
+                                  int& zeta, double& face) {
+  const double h = surface.h();
+  double beyond = 0.0;
+  if (!flat_face_within_reach(comb, zs, h, face, beyond)) return false;
   std::vector<LevelLoop> loops = level_loops(comb, surface, beyond);
   for (LevelLoop& l : loops)
     for (Eigen::Vector3d& p : l.points) p = f.onto(p, zs);
@@ -179,13 +252,84 @@ std::string loop_disagreement(const std::vector<LevelLoop>& loops, const std::ve
   return w.str();
 }
 
-// Whether the combinatorial surface's count is ζ a band (kEventBand h) below and above the
-// plane too: no event where the grid could have put it on the wrong side of the plane
-// (split_merged_contours takes short loops only then).
-bool count_is_settled(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs, int zeta) {
-  const double band = kEventBand * surface.h();
-  return static_cast<int>(level_loops(c, surface, zs - band).size()) == zeta &&
-         static_cast<int>(level_loops(c, surface, zs + band).size()) == zeta;
+// The recovery of a layer whose ζ comes from the combinatorial surface and whose contours
+// marched from one seed per loop (`marched_once` of them) are not ζ, rung by rung
+// (docs/slicing.md, step 4): the outline h past a flat face; seeds all along the loops;
+// loops no contour follows, bridged; the contours h past a flat face kept; contours that
+// join two loops, split. Seeds from the samples or nearby planes are not tried: the loops
+// are where the zero set is, so what they do not find is the marching's (or the grid's)
+// fault, and the warning says where. `pockets` collects what was left out as no part of
+// the MLS surface.
+struct LoopRecovery {
+  std::vector<Contour> contours;
+  LayerStatus status = LayerStatus::Mismatch;
+  int zeta = 0;  // the layer's ζ: the loops' count, or the count h past a flat face
+  int open = 0;  // pieces marched that did not close
+  std::string warning;
+};
+
+LoopRecovery recover_with_loops(const CombinatorialAnalysis& comb, const MlsSurface& surface, const SlicePlane& plane,
+                                const std::vector<LevelLoop>& loops, const MarchOptions& march,
+                                const std::vector<Contour>& through_saddles, std::size_t marched_once, int zeta,
+                                double z, std::vector<Eigen::Vector3d>& pockets) {
+  const double h = surface.h();
+  const HeightFunction& f = plane.f;
+  const double zs = plane.height;
+  LoopRecovery r;
+  r.zeta = zeta;
+  std::ostringstream w;
+  w << "z = " << z << ": " << marched_once << " contour(s) from one seed per loop, ζ = " << zeta;
+  auto done = [&](LayerStatus status) {
+    r.status = status;
+    r.warning = w.str();
+    return std::move(r);
+  };
+  double face = 0.0;
+  int face_zeta = 0;
+  if (take_contours_past_flat_face(comb, surface, f, zs, loops, march, r.contours, face_zeta, face)) {
+    w << "; recovered next to the flat face at z = " << face << ": the " << face_zeta << " contour(s) " << kFaceReach
+      << " h past it, moved onto this plane (ζ taken there)";
+    r.zeta = face_zeta;
+    return done(LayerStatus::Recovered);
+  }
+  r.contours = march_from_seeds(surface, plane, dense_loop_seeds(loops, h), march, r.open, through_saddles);
+  drop_artefact_contours(surface, r.contours, pockets);
+  if (static_cast<int>(r.contours.size()) == zeta) {
+    w << "; recovered with seeds all along the loops";
+    return done(LayerStatus::Recovered);
+  }
+  const std::size_t marched = r.contours.size();
+  const BridgeCount bridged = bridge_unfollowed_loops(surface, plane, loops, r.contours);
+  if (bridged.bridged > 0)
+    w << "; " << bridged.bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
+  if (bridged.as_loop > 0)
+    w << " (" << bridged.as_loop << " of them as the combinatorial surface's loop, within a grid cell of it)";
+  if (static_cast<int>(r.contours.size()) == zeta) {
+    w << "; recovered";
+    return done(LayerStatus::Recovered);
+  }
+  const std::size_t before_face = r.contours.size();
+  if (keep_contours_past_flat_face(comb, surface, f, zs, loops, r.contours, face_zeta, face)) {
+    // (`r.contours` is changed only where the rung holds.)
+    w << "; " << before_face << " with seeds all along the loops; recovered next to the flat face at z = " << face
+      << ": the " << face_zeta << " contour(s) the surface has " << kFaceReach << " h past it kept, "
+      << before_face - r.contours.size() << " of the face's rounding left out (ζ taken there)";
+    r.zeta = face_zeta;
+    return done(LayerStatus::Recovered);
+  }
+  if (static_cast<int>(r.contours.size()) < zeta) {
+    const SplitCount split =
+        split_merged_contours(surface, plane, loops, zeta, r.contours, count_is_settled(comb, surface, zs, zeta));
+    if (split.split > 0) {
+      w << "; recovered: " << split.split << " contour(s) following " << split.loops_taken
+        << " loops (joined across a gap narrower than the kernel) replaced by those loops";
+      if (split.as_loop > 0) w << " (" << split.as_loop << " of them as the loop itself, within a grid cell of it)";
+      return done(LayerStatus::Recovered);
+    }
+  }
+  w << "; " << marched << " with seeds all along the loops" << (bridged.bridged > 0 ? " (before the bridged)" : "")
+    << loop_disagreement(loops, r.contours, h);
+  return done(LayerStatus::Mismatch);
 }
 
 // Within kEventBand h of a change in the combinatorial surface's count, a layer is
@@ -198,7 +342,7 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
   const int above = static_cast<int>(level_loops(c, surface, zs + band).size());
   const int marched = static_cast<int>(layer.contours.size());
   const bool near = layer.status == LayerStatus::Ok ? below != layer.zeta || above != layer.zeta
-                                                      : marched == below || marched == above;
+                                                    : marched == below || marched == above;
   if (!near) return;
   layer.status = LayerStatus::NearEvent;
   std::ostringstream w;
@@ -287,8 +431,8 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     SaddleContours sc = march_through_saddles(surface, plane, saddles, march);
     if (!sc.ok) {
       layer.status = LayerStatus::Mismatch;
-      layer.warnings.push_back("z = " + std::to_string(z) + ": marching through the saddle(s) on the plane failed: " +
-                               sc.failure);
+      layer.warnings.push_back("z = " + std::to_string(z) +
+                               ": marching through the saddle(s) on the plane failed: " + sc.failure);
       return layer;
     }
     through_saddles = std::move(sc.loops);
@@ -368,55 +512,13 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     return !face_notes.empty() && static_cast<int>(by_face.size()) == layer.zeta;
   };
   if (comb && static_cast<int>(contours.size()) != layer.zeta) {
-    // Recovery: seeds all along every loop. Seeds from the samples or nearby planes are
-    // not tried: the loops are where the zero set is, so what they do not find is the
-    // marching's (or the grid's) fault, and the report says where.
-    std::ostringstream w;
-    w << "z = " << z << ": " << contours.size() << " contour(s) from one seed per loop, ζ = " << layer.zeta;
-    int open = 0;
-    std::vector<Contour> again = march_from_seeds(surface, plane, dense_loop_seeds(loops, h), march, open, through_saddles);
-    drop_artefact_contours(surface, again, pockets);
-    if (static_cast<int>(again.size()) == layer.zeta) {
-      layer.status = LayerStatus::Recovered;
-      w << "; recovered with seeds all along the loops";
-    } else {
-      const std::size_t marched = again.size();
-      const BridgeCount bridged = bridge_unfollowed_loops(surface, plane, loops, again);
-      if (bridged.bridged > 0)
-        w << "; " << bridged.bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
-      if (bridged.as_loop > 0)
-        w << " (" << bridged.as_loop << " of them as the combinatorial surface's loop, within a grid cell of it)";
-      const std::size_t before_face = again.size();
-      int face_zeta = 0;
-      double face = 0.0;
-      SplitCount split;
-      if (static_cast<int>(again.size()) == layer.zeta) {
-        layer.status = LayerStatus::Recovered;
-        w << "; recovered";
-      } else if (keep_contours_past_flat_face(*comb, surface, f, zs, loops, again, face_zeta, face)) {
-        // (`again` is changed only where the rung holds.)
-        layer.status = LayerStatus::Recovered;
-        w << "; " << before_face << " with seeds all along the loops; recovered next to the flat face at z = " << face
-          << ": the " << face_zeta << " contour(s) the surface has " << kFaceReach << " h past it kept, "
-          << before_face - again.size() << " of the face's rounding left out (ζ taken there)";
-        layer.zeta = face_zeta;
-      } else if (static_cast<int>(again.size()) < layer.zeta &&
-                 (split = split_merged_contours(surface, plane, loops, layer.zeta, again,
-                                                count_is_settled(*comb, surface, zs, layer.zeta)))
-                         .split > 0) {
-        layer.status = LayerStatus::Recovered;
-        w << "; recovered: " << split.split << " contour(s) following " << split.loops_taken
-          << " loops (joined across a gap narrower than the kernel) replaced by those loops";
-        if (split.as_loop > 0) w << " (" << split.as_loop << " of them as the loop itself, within a grid cell of it)";
-      } else {
-        layer.status = LayerStatus::Mismatch;
-        w << "; " << marched << " with seeds all along the loops"
-          << (bridged.bridged > 0 ? " (before the bridged)" : "") << loop_disagreement(loops, again, h);
-      }
-    }
-    layer.warnings.push_back(w.str());
-    contours = std::move(again);
-    layer.open_pieces = open;
+    LoopRecovery r = recover_with_loops(*comb, surface, plane, loops, march, through_saddles, contours.size(),
+                                        layer.zeta, z, pockets);
+    layer.status = r.status;
+    layer.zeta = r.zeta;
+    layer.warnings.push_back(std::move(r.warning));
+    contours = std::move(r.contours);
+    layer.open_pieces = r.open;
   } else if (static_cast<int>(contours.size()) != layer.zeta && flat_face_recovers()) {
     layer.status = LayerStatus::Recovered;
     std::ostringstream w;
@@ -637,7 +739,6 @@ Layer slice_layer(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   }
   return layer;
 }
-
 
 std::vector<Layer> slice_layers(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f,
                                 const std::vector<double>& heights, const SliceOptions& options) {

@@ -331,6 +331,48 @@ TEST_CASE("slice with --topology surface: the double torus's layers as on the pa
     CHECK(stacks[1][i].polylines.size() == stacks[0][i].polylines.size());
 }
 
+TEST_CASE("slice with --topology surface: next to a flat face the layer is the outline h past it", "[cli][slice]") {
+  // The sampled box with a hole (30 x 24 x 12, hole radius 6; h 0.96 mm at 20k points),
+  // 0.05 and 0.1 mm over its bottom face: the combinatorial surface's loops count the
+  // rounding of the face's edge (4 and 3 for 2); the contours marched 1 h up, moved down,
+  // are the box's outline and hole.
+  test::TempDir d;
+  REQUIRE(run_mlslice({"sample", "box-hole", "-n", "20000", "-o", d.file("b.ply")}).status == 0);
+  const auto r = run_mlslice({"slice", d.file("b.ply"), "-o", d.file("b.cli"), "--planes", "-5.95,-5.9", "--topology",
+                              "surface", "--report", d.file("r.json")});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const std::string report = slurp(d.file("r.json"));
+  CHECK(report.find("z = -5.95: 2 contour(s) from one seed per loop, ζ = 4; recovered next to the flat face at z = -6: "
+                    "the 2 contour(s) 1 h past it, moved onto this plane (ζ taken there)") != std::string::npos);
+  CHECK(report.find("z = -5.9: 2 contour(s) from one seed per loop, ζ = 3; recovered next to the flat face at z = -6: "
+                    "the 2 contour(s) 1 h past it, moved onto this plane (ζ taken there)") != std::string::npos);
+  const auto layers = test::parse_cli_ascii(slurp(d.file("b.cli")));
+  REQUIRE(layers.size() == 2);
+  for (const auto& l : layers) {
+    CAPTURE(l.z);
+    REQUIRE(l.polylines.size() == 2);
+    // The outer contour's extent is the box's to the MLS surface's accuracy on its walls
+    // (0.2 mm at this density, as on the paper's route), the hole's the hole's.
+    double w[2] = {0, 0}, hole = 0;
+    for (const auto& poly : l.polylines) {
+      double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+      for (const Eigen::Vector2d& q : poly) {
+        x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
+      }
+      if (x1 - x0 > 20) {
+        w[0] = x1 - x0, w[1] = y1 - y0;
+      } else {
+        hole = x1 - x0;
+      }
+    }
+    CHECK(w[0] == Approx(30.0).margin(0.5));
+    CHECK(w[1] == Approx(24.0).margin(0.5));
+    CHECK(hole == Approx(12.0).margin(0.5));
+  }
+  CHECK(report.find("\"status\": \"recovered\"") != std::string::npos);
+}
+
 TEST_CASE("the topology route is saved with --save, read back with --load, and a bad one in a profile is refused",
           "[cli][slice][profile]") {
   test::TempDir d;

@@ -215,13 +215,14 @@ TEST_CASE(
   CHECK(json_number(got.out, "max_over_diagonal") <= json_number(ref.out, "max_over_diagonal") + 1e-3);
 }
 
-TEST_CASE("real parts at 100k points: a contour marching breaks off is taken from the surface's loop",
+TEST_CASE("real parts at 100k points: a contour marching breaks off next to a flat face is the outline h past it",
           "[cli][corpus][slow]") {
-  // The low-poly knob at 100k points: 0.55 mm above the grip's flat underside the MLS zero
-  // set has gaps wider than the marching's leaps at the octagon's corners, and its 274 mm
-  // outline was lost (0 contours, the worst distance the whole diagonal). Its loop on the
-  // combinatorial surface (core/slicer.cpp, bridge_loop: its refined points fold over one
-  // another there, so the loop itself, within a grid cell of the zero set) gives it back.
+  // The low-poly knob at 100k points: 0.07 mm above the grip's flat underside (0.55 mm
+  // over the part's bottom) the MLS zero set has gaps wider than the marching's leaps at
+  // the octagon's corners, and its 274 mm outline was lost (0 contours, the worst distance
+  // the whole diagonal). Its loop on the combinatorial surface gave it back, within a grid
+  // cell (core/loop_recovery.cpp, bridge_loop; the worst distance then 1.08 % of the
+  // diagonal); now the outline marched 1 h past the face, moved down, does (0.49 %).
   TempDir d;
   const std::string base = d.file("lowpoly");
   const auto prep =
@@ -240,8 +241,8 @@ TEST_CASE("real parts at 100k points: a contour marching breaks off is taken fro
   REQUIRE(w != std::string::npos);
   const std::string warning = report.substr(w, report.find('"', w + 1) - w);
   CAPTURE(warning);
-  CHECK(warning.find("; 1 loop(s) where marching broke off taken onto the MLS zero set point by point") !=
-        std::string::npos);
+  CHECK(warning.find("; recovered next to the flat face at z = -9.2539: the 1 contour(s) 1 h past it, moved onto "
+                     "this plane (ζ taken there)") != std::string::npos);
   const std::vector<std::pair<int, std::string>> statuses = layer_statuses(report);
   std::vector<double> heights;
   {
@@ -254,10 +255,9 @@ TEST_CASE("real parts at 100k points: a contour marching breaks off is taken fro
   const auto c = run_program(MLSLICE_CORPUS_TOOL, {"compare", base + ".slices.txt", d.file("l.cli")});
   REQUIRE(c.status == 0);
   CAPTURE(c.out);
-  // 100 exact (98 without bridging); the worst distance, 40.8 % of the diagonal, is the
-  // layer 0.1 mm over the grip's top, where a contour marched on a spurious loop stands
-  // for the ball's outline (right in count) and the bridged outline would cross it.
+  // 100 exact (98 without the recovery); the worst distance 0.49 % of the diagonal.
   CHECK(json_number(c.out, "exact_layers") >= 99);
+  CHECK(json_number(c.out, "max_over_diagonal") < 0.01);
   // No layer certified ok with a wrong count.
   const std::vector<int> counts = int_list(truth, "contours");
   const auto layers = layer_statuses(report);
