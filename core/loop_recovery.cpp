@@ -23,6 +23,11 @@ constexpr double kFollowShare = 0.9;
 constexpr double kBridgeReach = 1.0;
 constexpr double kBridgeRefined = 0.7;
 constexpr std::size_t kBridgeMinPoints = 8;  // a loop of fewer points is no outline to follow
+// Two loops run alongside each other where this share of one's probes lies within
+// kLoopMatchFactor h of the other (pieces joined across a gap meet only at the gap).
+constexpr double kAlongsideShare = 0.5;
+// A loop is a contour's where more than this share of its probes lie near it.
+constexpr double kMajority = 0.5;
 
 std::size_t probes_near(const LevelLoop& l, const Contour& c, double h) {
   std::size_t near = 0;
@@ -57,20 +62,22 @@ Contour loop_onto_plane(const SlicePlane& plane, const LevelLoop& l) {
 
 // The loops' orientation is the grid's, not the marching's: turned, where needed, to run
 // along t = d × ∇g as marched contours do, ∇g taken where kLoopProbes of its points
-// refine onto the zero set.
-void orient_as_marched(const MlsSurface& surface, const SlicePlane& plane, Contour& c) {
+// refine onto the zero set within kBridgeReach h. False (the contour as it was) where
+// none does or they do not tell.
+bool orient_as_marched(const MlsSurface& surface, const SlicePlane& plane, Contour& c) {
   const std::size_t n = c.points.size();
   double along = 0.0;
   for (const std::size_t i : spread_indices(n, kLoopProbes)) {
     const PlanePoint q = refine_on_plane(surface, plane, c.points[i]);
-    if (q.status != PlanePointStatus::Ok) continue;
+    if (q.status != PlanePointStatus::Ok || !((q.x - c.points[i]).norm() < kBridgeReach * surface.h())) continue;
     along += (c.points[(i + 1) % n] - c.points[(i + n - 1) % n]).dot(plane.f.d.cross(q.grad));
   }
   if (along < 0) std::reverse(c.points.begin(), c.points.end());
+  return along != 0.0;
 }
 
-// Whether two of the loops run alongside each other: half or more of one's probes within
-// kLoopMatchFactor h of the other. Pieces joined across a gap meet only at the gap; a loop
+// Whether two of the loops run alongside each other: kAlongsideShare or more of one's
+// probes within kLoopMatchFactor h of the other. Pieces joined across a gap meet only at the gap; a loop
 // alongside another within h is the zero set's pocket inside a thin wall (measured on
 // Debian's example001 at 100k points: such pairs, one contour marched along both, were
 // split into 5 contours for the part's 4 on 23 layers).
@@ -85,7 +92,7 @@ bool any_alongside(const std::vector<LevelLoop>& loops, const std::vector<std::s
         for (const Eigen::Vector3d& q : loops[b].points) d = std::min(d, (q - loops[a].points[i]).norm());
         near += d < kLoopMatchFactor * h;
       }
-      if (2 * near >= probes.size()) return true;
+      if (static_cast<double>(near) >= kAlongsideShare * static_cast<double>(probes.size())) return true;
     }
   return false;
 }
@@ -160,7 +167,8 @@ BridgedLoop bridge_loop(const MlsSurface& surface, const SlicePlane& plane, cons
 }
 
 BridgeCount bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane& plane,
-                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours) {
+                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours,
+                                    bool short_loops) {
   BridgeCount count;
   const double h = surface.h();
   std::vector<std::vector<Eigen::Vector2d>> flat;
@@ -171,7 +179,12 @@ BridgeCount bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane&
     if (std::any_of(contours.begin(), contours.end(), [&](const Contour& c) { return loop_near_contour(l, c, h); }))
       continue;
     BridgedLoop b = bridge_loop(surface, plane, l);
-    if (b.contour.points.empty()) continue;
+    if (b.contour.points.empty()) {
+      if (!short_loops || !(l.length < kBridgeMinLength * h)) continue;
+      b.contour = loop_onto_plane(plane, l);  // too short to bridge: a small piece the MLS surface lost
+      if (!orient_as_marched(surface, plane, b.contour)) continue;
+      b.as_loop = true;
+    }
     // A loop point left off the zero set can put the bridged loop across a neighbour.
     flat.push_back(in_plane(plane, b.contour));
     if (!crossing_before && polygons_cross(flat)) {
@@ -200,13 +213,15 @@ SplitCount split_merged_contours(const MlsSurface& surface, const SlicePlane& pl
       const std::size_t near = probes_near(loops[l], contours[k], h);
       if (near > best_near) best = k, best_near = near;
     }
-    if (best < contours.size() && 2 * best_near > probes) followed[best].push_back(l);
+    if (best < contours.size() && static_cast<double>(best_near) > kMajority * static_cast<double>(probes))
+      followed[best].push_back(l);
   }
   SplitCount count;
   std::vector<Contour> out;
   std::vector<std::size_t> taken;  // the loops replacing joined contours
   for (std::size_t k = 0; k < contours.size(); ++k) {
-    if (followed[k].size() < 2) {
+    if (followed[k].empty()) return {};  // a contour of no loop could stand in for one the count needs
+    if (followed[k].size() == 1) {
       out.push_back(contours[k]);
       continue;
     }
@@ -224,7 +239,7 @@ SplitCount split_merged_contours(const MlsSurface& surface, const SlicePlane& pl
       // only where `short_loops` (elsewhere such loops were the rounding's, measured below).
       if (!short_loops || !(loops[l].length < kBridgeMinLength * h)) return {};
       b.contour = loop_onto_plane(plane, loops[l]);
-      orient_as_marched(surface, plane, b.contour);
+      if (!orient_as_marched(surface, plane, b.contour)) return {};
       b.as_loop = true;
     }
     as_loop.push_back(b.as_loop);
@@ -240,7 +255,7 @@ SplitCount split_merged_contours(const MlsSurface& surface, const SlicePlane& pl
     for (std::size_t j = 0; j < out.size() && !crosses; ++j) crosses = j != i && polygons_cross({flat[i], flat[j]});
     if (!crosses) continue;
     out[i] = loop_onto_plane(plane, loops[taken[i - first]]);
-    orient_as_marched(surface, plane, out[i]);
+    if (!orient_as_marched(surface, plane, out[i])) return {};
     flat[i] = in_plane(plane, out[i]);
     as_loop[i - first] = 1;
   }

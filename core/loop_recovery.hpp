@@ -1,8 +1,10 @@
 #pragma once
-// Recovery of a layer whose ζ(z) comes from the combinatorial surface (its level-set
-// loops, core/combinatorial_topology.hpp) when the contours marched from one seed per
-// loop do not number ζ: the loops say where the zero set is, so what marching misses is
-// its own fault, and each rung here uses the loops to put it right or declines.
+// The rungs of the recovery of a layer whose ζ(z) comes from the combinatorial surface
+// (its level-set loops, core/combinatorial_topology.hpp) that work on one plane's loops
+// alone, when the contours marched from one seed per loop do not number ζ: the loops say
+// where the zero set is, so what marching misses is its own fault, and each rung uses the
+// loops to put it right or declines. (The rungs that look at the plane h past a flat face,
+// and the ladder's order, are core/slicer.cpp's recover_with_loops.)
 //
 // Inputs: the MLS surface (h in mm), the slicing plane, the loops at the plane's height
 // (points in mm, each within a grid cell, 0.75 h, of the zero set) and the marched
@@ -37,8 +39,8 @@ std::vector<Eigen::Vector3d> dense_loop_seeds(const std::vector<LevelLoop>& loop
 // kLoopProbes to 2 kLoopProbes points along it (every (size / kLoopProbes)-th).
 bool loop_near_contour(const LevelLoop& l, const Contour& c, double h);
 
-// Whether the contour follows the loop: within kLoopMatchFactor h at 90 % or more of
-// kLoopProbes points along it.
+// Whether the contour follows the loop: within kLoopMatchFactor h at 90 % (kFollowShare)
+// or more of kLoopProbes points along it.
 bool loop_follows_contour(const LevelLoop& l, const Contour& c, double h);
 
 // A loop taken onto plane ∩ surface point by point (refine_on_plane), for a loop marching
@@ -54,26 +56,33 @@ struct BridgedLoop {
 BridgedLoop bridge_loop(const MlsSurface& surface, const SlicePlane& plane, const LevelLoop& l);
 
 // Every loop that no contour passes near (loop_near_contour), bridged and appended to
-// `contours` unless it would cross one of them. Counts what was taken.
+// `contours` unless it would cross one of them. A loop too short to bridge (under
+// kBridgeMinLength h) is taken as the loop itself only with `short_loops` (the caller's
+// word that the loops' count is settled about the plane: a small piece between two
+// tunnels, which the MLS surface rounds away, measured on the corpus's tunnelled cube; the
+// loops between a text's letters, with no zero set under them, come and go within a band).
+// Counts what was taken.
 struct BridgeCount {
   std::size_t bridged = 0;  // loops appended
   std::size_t as_loop = 0;  // of those, taken as the loop itself (BridgedLoop::as_loop)
 };
 BridgeCount bridge_unfollowed_loops(const MlsSurface& surface, const SlicePlane& plane,
-                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours);
+                                    const std::vector<LevelLoop>& loops, std::vector<Contour>& contours,
+                                    bool short_loops);
 
 // Where the kernel is wider than a gap between two pieces of the part, the MLS zero set
 // joins them and one marched contour follows two or more loops (most of each loop's probes
 // lie near it). Such a contour is no loop's own: it is replaced by the loops it follows,
 // each bridged (bridge_loop), or the loop itself where a bridged loop would cross another
 // contour (both sides of the gap refined onto the one joined zero set). A loop too short to
-// bridge (under 8 h: a cone's tip beside another part) is taken as the loop itself only
-// with `short_loops` (the caller's word that the loops' count is settled about the plane:
-// next to a flat face the rounding of its edge gives short loops of its own; measured on
-// the corpus at 100k points, the plate with bosses lost 2 layers and the low-poly knob 1
-// without that condition); otherwise the rung declines. Applied only if the result has
-// exactly `zeta` contours and none crossing; otherwise `contours` is left as it was and
-// `split` is 0.
+// bridge (under kBridgeMinLength h: a cone's tip beside another part) is taken as the loop
+// itself only with `short_loops` (the caller's word that the loops' count is settled about
+// the plane: next to a flat face the rounding of its edge gives short loops of its own).
+// Declines where two loops one contour follows run alongside each other (a pocket inside a
+// thin wall beside the wall's own loop, not two pieces), where a contour follows no loop,
+// where a loop to take as itself does not tell its turn, and unless the result has exactly
+// `zeta` contours and none crossing; then `contours` is left as it was and `split` is 0.
+// Measured in docs/real-parts.md ("Pieces joined across a gap").
 struct SplitCount {
   std::size_t split = 0;        // contours replaced
   std::size_t loops_taken = 0;  // loops put in their place

@@ -102,28 +102,15 @@ void note_pockets(const std::vector<Eigen::Vector3d>& pockets, Layer& layer) {
   layer.warnings.push_back(w.str());
 }
 
-// Next to a flat face the MLS surface rounds the face's edge over about h, and the
-// combinatorial surface's loops and the marched contours there count the rounding's
-// wobbles too (measured: the corpus's chamfered block 0.25 h above its bottom face, 3 loops
-// and 4 contours for the part's 2). The plane kFaceReach h beyond the face, on this
-// plane's side, is past the rounding: its loops, moved onto this plane, say which of this
-// plane's contours are the part's (each loop followed by a contour of its own,
-// loop_follows_contour; a sloped wall moves by its
-// slope times the distance between the planes, within that). The rung declines (returns
-// false) where a loop finds no contour, where a contour it would leave out lies on one of
-// this plane's own loops (a part starting or ending between the planes), where the plane
-// lies on the face itself (which side is the part's is not known there) and where another
-// flat face lies between the face and the plane beyond, and then leaves `contours` as it
-// was. Otherwise `contours` holds the followed contours only, and `zeta` their count (the
-// count h past the face). The paper's
-// route does the like with its degenerate regions' boundaries (use_region_boundaries).
+// The plane kFaceReach h past a flat face is past the MLS surface's rounding of the face's
+// edge (over about h); the rungs below look there.
 constexpr double kFaceReach = 1.0;
 // Closer to a face than this (in h) a plane is on it, with no side.
 constexpr double kOnFace = 1e-6;
 
 // Whether the combinatorial surface's count is ζ a band (kEventBand h) below and above the
 // plane too: no event where the grid could have put it on the wrong side of the plane
-// (split_merged_contours takes short loops only then).
+// (short loops are taken only then, and the plane h past a flat face is used only then).
 bool count_is_settled(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs, int zeta) {
   const double band = kEventBand * surface.h();
   return static_cast<int>(level_loops(c, surface, zs - band).size()) == zeta &&
@@ -149,25 +136,24 @@ bool flat_face_within_reach(const CombinatorialAnalysis& comb, double zs, double
 // Within kFaceReach h of a flat face, where marching from one seed per loop did not give
 // ζ: there the MLS surface rounds the face's edge, and the loops and the contours count
 // and follow the rounding. The contours marched on the plane h past the face (as many as
-// its loops there), moved onto this plane, are the layer's, and their count its ζ. Exact
-// on walls square to the face; the paper's route takes the face's boundary the same way
-// (use_region_boundaries). Measured on the sampled box with a hole at 100k points (h =
-// 0.29 mm), 0.05 mm above its bottom face: 3 loops and, with seeds all along them, 3
-// contours that were none of the box's (resin IoU 0.006 against PrusaSlicer's); on the
-// sampled arch (tests/data/bridge) 0.05 mm under its ceiling, the two legs marched as one
-// contour, and split along the loops they were the rounding's, 14 mm too wide each.
-// Declines where the count h past the face is not settled there (count_is_settled: that
-// plane is next to another event, measured on Debian's example018, whose cubes' bottom
-// faces, 0.5 mm under a layer 1 h under a cylinder's bottom face, are no flat face of
-// the combinatorial surface), where such a contour has no loop of this plane near it (a part starting between
-// the two planes), and where a loop of this plane at least kBridgeMinLength h long has no
-// such contour within 2 h (a part ending between them). A shorter loop with none is
-// left out: the rounding's wobble on the face (measured: loops in the middle of a coarse
-// box's bottom face, farther than h from its outline); a small part ending between the
-// planes would leave its samples far from every contour and the layer `uncovered` (below).
+// its loops there), moved onto this plane, are the layer's, and their count its ζ: exact
+// on walls square to the face, off by a sloped wall's slope times the planes' distance
+// (up to h) wherever the layer cuts one, near the face or not. The paper's route takes
+// the face's boundary the same way (use_region_boundaries). Declines where the count h
+// past the face is not settled there (count_is_settled: that plane lies next to another
+// event, such as a face the combinatorial surface does not see as flat), where one of
+// those contours has no loop of this plane within kFaceInset h (a part starting between
+// the two planes), and where a loop of this plane at least kBridgeMinLength h long has
+// none of them within kFaceInset h (a part ending between them). A shorter loop with
+// none is left out: the rounding's wobble on the face; a small part ending between the
+// planes would leave its samples far from every contour and the layer `uncovered`
+// (note_uncovered). Measured in docs/real-parts.md ("The outline h past a flat face").
+// The rounding insets this plane's loops from the outline h past the face by up to about
+// h, and a little more at the face itself.
+constexpr double kFaceInset = 2.0;
 bool take_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
                                   double zs, const std::vector<LevelLoop>& here, const MarchOptions& march,
-                                  std::vector<Contour>& contours, int& zeta, double& face) {
+                                  std::vector<Contour>& contours, int& zeta, int& open, double& face) {
   const double h = surface.h();
   double beyond = 0.0;
   if (!flat_face_within_reach(comb, zs, h, face, beyond)) return false;
@@ -176,7 +162,6 @@ bool take_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSu
   const SlicePlane plane(f, beyond);
   std::vector<Eigen::Vector3d> seeds;
   for (const LevelLoop& l : past) seeds.push_back(l.points.front());
-  int open = 0;
   std::vector<Eigen::Vector3d> dropped;
   std::vector<Contour> taken = march_from_seeds(surface, plane, seeds, march, open);
   drop_artefact_contours(surface, taken, dropped);
@@ -187,20 +172,35 @@ bool take_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSu
   if (taken.size() != past.size()) return false;
   for (Contour& c : taken)
     for (Eigen::Vector3d& p : c.points) p = f.onto(p, zs);
+  // loop_near_contour's reach is kLoopMatchFactor times its last argument.
+  const double inset = kFaceInset * h;
   for (const Contour& c : taken)
-    if (std::none_of(here.begin(), here.end(), [&](const LevelLoop& l) { return loop_near_contour(l, c, h); }))
+    if (std::none_of(here.begin(), here.end(), [&](const LevelLoop& l) { return loop_near_contour(l, c, inset); }))
       return false;
-  // (The rounding insets this plane's loops by up to about h from the outline h past the
-  // face: measured 0.05 h over the sampled box's bottom face, more than h all round.)
   for (const LevelLoop& l : here)
     if (!(l.length < kBridgeMinLength * h) &&
-        std::none_of(taken.begin(), taken.end(), [&](const Contour& c) { return loop_near_contour(l, c, 2.0 * h); }))
+        std::none_of(taken.begin(), taken.end(), [&](const Contour& c) { return loop_near_contour(l, c, inset); }))
       return false;
   contours = std::move(taken);
   zeta = static_cast<int>(contours.size());
   return true;
 }
 
+// Next to a flat face the MLS surface rounds the face's edge over about h, and the
+// combinatorial surface's loops and the marched contours there count the rounding's
+// wobbles too (measured: the corpus's chamfered block 0.25 h above its bottom face, 3 loops
+// and 4 contours for the part's 2). The plane kFaceReach h beyond the face, on this
+// plane's side: its loops, moved onto this plane, say which of this
+// plane's contours are the part's (each loop followed by a contour of its own,
+// loop_follows_contour; a sloped wall moves by its
+// slope times the distance between the planes, within that). The rung declines (returns
+// false) where a loop finds no contour, where a contour it would leave out lies on one of
+// this plane's own loops (a part starting or ending between the planes), where the plane
+// lies on the face itself (which side is the part's is not known there) and where another
+// flat face lies between the face and the plane beyond, and then leaves `contours` as it
+// was. Otherwise `contours` holds the followed contours only, and `zeta` their count (the
+// count h past the face). The paper's
+// route does the like with its degenerate regions' boundaries (use_region_boundaries).
 bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
                                   double zs, const std::vector<LevelLoop>& here, std::vector<Contour>& contours,
                                   int& zeta, double& face) {
@@ -286,7 +286,10 @@ LoopRecovery recover_with_loops(const CombinatorialAnalysis& comb, const MlsSurf
   };
   double face = 0.0;
   int face_zeta = 0;
-  if (take_contours_past_flat_face(comb, surface, f, zs, loops, march, r.contours, face_zeta, face)) {
+  // (Not through saddles on this plane: their loops are marched on it, and the plane past
+  // the face has none.)
+  if (through_saddles.empty() &&
+      take_contours_past_flat_face(comb, surface, f, zs, loops, march, r.contours, face_zeta, r.open, face)) {
     w << "; recovered next to the flat face at z = " << face << ": the " << face_zeta << " contour(s) " << kFaceReach
       << " h past it, moved onto this plane (ζ taken there)";
     r.zeta = face_zeta;
@@ -299,7 +302,8 @@ LoopRecovery recover_with_loops(const CombinatorialAnalysis& comb, const MlsSurf
     return done(LayerStatus::Recovered);
   }
   const std::size_t marched = r.contours.size();
-  const BridgeCount bridged = bridge_unfollowed_loops(surface, plane, loops, r.contours);
+  const bool settled = count_is_settled(comb, surface, zs, zeta);
+  const BridgeCount bridged = bridge_unfollowed_loops(surface, plane, loops, r.contours, settled);
   if (bridged.bridged > 0)
     w << "; " << bridged.bridged << " loop(s) where marching broke off taken onto the MLS zero set point by point";
   if (bridged.as_loop > 0)
@@ -318,8 +322,7 @@ LoopRecovery recover_with_loops(const CombinatorialAnalysis& comb, const MlsSurf
     return done(LayerStatus::Recovered);
   }
   if (static_cast<int>(r.contours.size()) < zeta) {
-    const SplitCount split =
-        split_merged_contours(surface, plane, loops, zeta, r.contours, count_is_settled(comb, surface, zs, zeta));
+    const SplitCount split = split_merged_contours(surface, plane, loops, zeta, r.contours, settled);
     if (split.split > 0) {
       w << "; recovered: " << split.split << " contour(s) following " << split.loops_taken
         << " loops (joined across a gap narrower than the kernel) replaced by those loops";

@@ -370,7 +370,9 @@ TEST_CASE("slice with --topology surface: next to a flat face the layer is the o
     CHECK(w[1] == Approx(24.0).margin(0.5));
     CHECK(hole == Approx(12.0).margin(0.5));
   }
-  CHECK(report.find("\"status\": \"recovered\"") != std::string::npos);
+  const std::size_t first = report.find("\"status\": \"recovered\"");
+  REQUIRE(first != std::string::npos);
+  CHECK(report.find("\"status\": \"recovered\"", first + 1) != std::string::npos);  // both layers
 }
 
 TEST_CASE("the topology route is saved with --save, read back with --load, and a bad one in a profile is refused",

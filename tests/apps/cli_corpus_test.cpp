@@ -219,10 +219,9 @@ TEST_CASE("real parts at 100k points: a contour marching breaks off next to a fl
           "[cli][corpus][slow]") {
   // The low-poly knob at 100k points: 0.07 mm above the grip's flat underside (0.55 mm
   // over the part's bottom) the MLS zero set has gaps wider than the marching's leaps at
-  // the octagon's corners, and its 274 mm outline was lost (0 contours, the worst distance
-  // the whole diagonal). Its loop on the combinatorial surface gave it back, within a grid
-  // cell (core/loop_recovery.cpp, bridge_loop; the worst distance then 1.08 % of the
-  // diagonal); now the outline marched 1 h past the face, moved down, does (0.49 %).
+  // the octagon's corners, and marching from the loops finds none of its 274 mm outline.
+  // Next to the flat face the outline marched 1 h past it, moved down, is the layer's
+  // (core/slicer.cpp, take_contours_past_flat_face).
   TempDir d;
   const std::string base = d.file("lowpoly");
   const auto prep =
@@ -255,7 +254,7 @@ TEST_CASE("real parts at 100k points: a contour marching breaks off next to a fl
   const auto c = run_program(MLSLICE_CORPUS_TOOL, {"compare", base + ".slices.txt", d.file("l.cli")});
   REQUIRE(c.status == 0);
   CAPTURE(c.out);
-  // 100 exact (98 without the recovery); the worst distance 0.49 % of the diagonal.
+  // 100 exact; the worst distance 0.49 % of the diagonal (measured).
   CHECK(json_number(c.out, "exact_layers") >= 99);
   CHECK(json_number(c.out, "max_over_diagonal") < 0.01);
   // No layer certified ok with a wrong count.

@@ -140,10 +140,62 @@ TEST_CASE("a loop no contour passes near is bridged onto the zero set", "[loop_r
   const std::vector<LevelLoop> loops{circle_loop(Eigen::Vector3d::Zero(), 10.3, 200, false),
                                      circle_loop(kSecond, 10.0, 200, true)};
   std::vector<Contour> contours{as_contour(loops[0])};
-  const BridgeCount n = bridge_unfollowed_loops(*s.surface, plane, loops, contours);
+  const BridgeCount n = bridge_unfollowed_loops(*s.surface, plane, loops, contours, false);
   CHECK(n.bridged == 1);
   CHECK(n.as_loop == 0);
   REQUIRE(contours.size() == 2);
   CHECK(area_seen_from_z(contours[1]) > 0);
   for (const Eigen::Vector3d& p : contours[1].points) CHECK(std::abs((p - kSecond).norm() - 10.0) < 0.1);
+}
+
+TEST_CASE("a loop too short to bridge that no contour passes near is taken only where the caller allows it",
+          "[loop_recovery]") {
+  const TwoSpheres s;
+  const double z = 9.95;  // the circles there are 2 mm across, shorter than 8 h
+  const SlicePlane plane(HeightFunction{}, z);
+  const double r = std::sqrt(100.0 - z * z);
+  const std::vector<LevelLoop> loops{circle_loop(Eigen::Vector3d(0, 0, z), r, 24, true),
+                                     circle_loop(kSecond + Eigen::Vector3d(0, 0, z), r, 24, true)};
+  std::vector<Contour> contours{as_contour(loops[0])};
+  CHECK(bridge_unfollowed_loops(*s.surface, plane, loops, contours, false).bridged == 0);
+  CHECK(contours.size() == 1);
+  const BridgeCount n = bridge_unfollowed_loops(*s.surface, plane, loops, contours, true);
+  CHECK(n.bridged == 1);
+  CHECK(n.as_loop == 1);
+  REQUIRE(contours.size() == 2);
+  CHECK(area_seen_from_z(contours[1]) > 0);
+  CHECK(contours[1].points.front().x() > 12.5);
+}
+
+TEST_CASE("splitting declines where the loops one contour follows run alongside each other", "[loop_recovery]") {
+  // A loop 0.3 mm outside the sphere's circle (well within h = 0.84 mm) is a pocket's
+  // beside the wall's own, not a second piece: one contour following both is not split.
+  const TwoSpheres s;
+  const SlicePlane plane(HeightFunction{}, 0.0);
+  const std::vector<LevelLoop> loops{circle_loop(Eigen::Vector3d::Zero(), 10.0, 200, false),
+                                     circle_loop(Eigen::Vector3d::Zero(), 10.3, 200, false)};
+  std::vector<Contour> contours{as_contour(circle_loop(Eigen::Vector3d::Zero(), 10.15, 200, false))};
+  CHECK(split_merged_contours(*s.surface, plane, loops, 2, contours, true).split == 0);
+  CHECK(contours.size() == 1);
+}
+
+TEST_CASE("a contour following a torus's outer and inner circles is split into an outline and a hole",
+          "[loop_recovery]") {
+  // The flat torus (R 10, r 4) at z = 0: its outline (radius 14) runs counter-clockwise seen
+  // from +z and its hole (radius 6) clockwise, as marching turns them, whatever the loops'
+  // turns.
+  const test::SampledSurface t = test::sampled_surface(ShapeKind::TorusFlat, 5000);
+  const SlicePlane plane(HeightFunction{}, 0.0);
+  const std::vector<LevelLoop> loops{circle_loop(Eigen::Vector3d::Zero(), 14.0, 200, true),
+                                     circle_loop(Eigen::Vector3d::Zero(), 6.0, 120, false)};
+  std::vector<Contour> contours{joined(loops[0], loops[1])};
+  const SplitCount n = split_merged_contours(*t.surface, plane, loops, 2, contours, false);
+  CHECK(n.split == 1);
+  REQUIRE(contours.size() == 2);
+  for (const Contour& c : contours) {
+    const bool outer = c.points.front().norm() > 10.0;
+    CAPTURE(outer);
+    CHECK((area_seen_from_z(c) > 0) == outer);
+    for (const Eigen::Vector3d& p : c.points) CHECK(std::abs(p.norm() - (outer ? 14.0 : 6.0)) < 0.15);
+  }
 }
