@@ -117,19 +117,26 @@ bool count_is_settled(const CombinatorialAnalysis& c, const MlsSurface& surface,
          static_cast<int>(level_loops(c, surface, zs + band).size()) == zeta;
 }
 
-// The flat face within kFaceReach h of the plane zs, and the plane `beyond` kFaceReach h
-// past it on zs's side; false where there is none, the plane lies on it (kOnFace) or
-// another flat face lies between the face and `beyond`.
-bool flat_face_within_reach(const CombinatorialAnalysis& comb, double zs, double h, double& face, double& beyond) {
+// The flat face within kFaceReach h of the plane zs, the plane `beyond` kFaceReach h past
+// it on zs's side and the loops there (level_loops, on that plane); false where there is
+// no such face, the plane lies on it (kOnFace) or another flat face lies between the face
+// and `beyond`. Both flat-face rungs of a layer look at the one plane it finds.
+struct PastFace {
+  double face = 0.0, beyond = 0.0;  // mm along f
+  std::vector<LevelLoop> loops;
+};
+bool past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, double zs, PastFace& out) {
+  const double h = surface.h();
   const auto& faces = comb.flat_heights;
   const auto nearest = std::min_element(faces.begin(), faces.end(),
                                         [&](double a, double b) { return std::abs(a - zs) < std::abs(b - zs); });
   if (nearest == faces.end() || !(std::abs(*nearest - zs) < kFaceReach * h)) return false;
   if (std::abs(*nearest - zs) < kOnFace * h) return false;
-  face = *nearest;
-  beyond = face + std::copysign(kFaceReach * h, zs - face);
+  out.face = *nearest;
+  out.beyond = out.face + std::copysign(kFaceReach * h, zs - out.face);
   for (const double other : faces)
-    if (other != face && (other - face) * (other - beyond) <= 0) return false;
+    if (other != out.face && (other - out.face) * (other - out.beyond) <= 0) return false;
+  out.loops = level_loops(comb, surface, out.beyond);
   return true;
 }
 
@@ -152,14 +159,12 @@ bool flat_face_within_reach(const CombinatorialAnalysis& comb, double zs, double
 // h, and a little more at the face itself.
 constexpr double kFaceInset = 2.0;
 bool take_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
-                                  double zs, const std::vector<LevelLoop>& here, const MarchOptions& march,
-                                  std::vector<Contour>& contours, int& zeta, int& open, double& face) {
+                                  double zs, const std::vector<LevelLoop>& here, const PastFace& face,
+                                  const MarchOptions& march, std::vector<Contour>& contours, int& zeta, int& open) {
   const double h = surface.h();
-  double beyond = 0.0;
-  if (!flat_face_within_reach(comb, zs, h, face, beyond)) return false;
-  const std::vector<LevelLoop> past = level_loops(comb, surface, beyond);
-  if (past.empty() || !count_is_settled(comb, surface, beyond, static_cast<int>(past.size()))) return false;
-  const SlicePlane plane(f, beyond);
+  const std::vector<LevelLoop>& past = face.loops;
+  if (past.empty() || !count_is_settled(comb, surface, face.beyond, static_cast<int>(past.size()))) return false;
+  const SlicePlane plane(f, face.beyond);
   std::vector<Eigen::Vector3d> seeds;
   for (const LevelLoop& l : past) seeds.push_back(l.points.front());
   std::vector<Eigen::Vector3d> dropped;
@@ -201,13 +206,11 @@ bool take_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSu
 // was. Otherwise `contours` holds the followed contours only, and `zeta` their count (the
 // count h past the face). The paper's
 // route does the like with its degenerate regions' boundaries (use_region_boundaries).
-bool keep_contours_past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, const HeightFunction& f,
-                                  double zs, const std::vector<LevelLoop>& here, std::vector<Contour>& contours,
-                                  int& zeta, double& face) {
+bool keep_contours_past_flat_face(const MlsSurface& surface, const HeightFunction& f, double zs,
+                                  const std::vector<LevelLoop>& here, const PastFace& face,
+                                  std::vector<Contour>& contours, int& zeta) {
   const double h = surface.h();
-  double beyond = 0.0;
-  if (!flat_face_within_reach(comb, zs, h, face, beyond)) return false;
-  std::vector<LevelLoop> loops = level_loops(comb, surface, beyond);
+  std::vector<LevelLoop> loops = face.loops;
   for (LevelLoop& l : loops)
     for (Eigen::Vector3d& p : l.points) p = f.onto(p, zs);
   std::vector<char> taken(contours.size(), 0);
@@ -284,14 +287,15 @@ LoopRecovery recover_with_loops(const CombinatorialAnalysis& comb, const MlsSurf
     r.warning = w.str();
     return std::move(r);
   };
-  double face = 0.0;
+  PastFace face;
+  const bool near_face = past_flat_face(comb, surface, zs, face);
   int face_zeta = 0;
   // (Not through saddles on this plane: their loops are marched on it, and the plane past
   // the face has none.)
-  if (through_saddles.empty() &&
-      take_contours_past_flat_face(comb, surface, f, zs, loops, march, r.contours, face_zeta, r.open, face)) {
-    w << "; recovered next to the flat face at z = " << face << ": the " << face_zeta << " contour(s) " << kFaceReach
-      << " h past it, moved onto this plane (ζ taken there)";
+  if (near_face && through_saddles.empty() &&
+      take_contours_past_flat_face(comb, surface, f, zs, loops, face, march, r.contours, face_zeta, r.open)) {
+    w << "; recovered next to the flat face at z = " << face.face << ": the " << face_zeta << " contour(s) "
+      << kFaceReach << " h past it, moved onto this plane (ζ taken there)";
     r.zeta = face_zeta;
     return done(LayerStatus::Recovered);
   }
@@ -313,9 +317,9 @@ LoopRecovery recover_with_loops(const CombinatorialAnalysis& comb, const MlsSurf
     return done(LayerStatus::Recovered);
   }
   const std::size_t before_face = r.contours.size();
-  if (keep_contours_past_flat_face(comb, surface, f, zs, loops, r.contours, face_zeta, face)) {
+  if (near_face && keep_contours_past_flat_face(surface, f, zs, loops, face, r.contours, face_zeta)) {
     // (`r.contours` is changed only where the rung holds.)
-    w << "; " << before_face << " with seeds all along the loops; recovered next to the flat face at z = " << face
+    w << "; " << before_face << " with seeds all along the loops; recovered next to the flat face at z = " << face.face
       << ": the " << face_zeta << " contour(s) the surface has " << kFaceReach << " h past it kept, "
       << before_face - r.contours.size() << " of the face's rounding left out (ζ taken there)";
     r.zeta = face_zeta;
