@@ -111,6 +111,120 @@ TEST_CASE("g reports its failures as statuses", "[mls]") {
   const std::vector<std::uint32_t> nb = {0, 1};
   const auto far = evaluate_mls<double>(Eigen::Vector3d(10, 0, 0), nb, c.points, c.normals, k, MlsOrder::Gradient);
   CHECK(far.status == MlsStatus::NoNeighbours);
-  const auto cancel = evaluate_mls<double>(Eigen::Vector3d(0.05, 0, 0), nb, c.points, c.normals, k, MlsOrder::Value);
-  CHECK(cancel.status == MlsStatus::NoNormal);
+}
+
+TEST_CASE("where the normals cancel exactly g is the samples' signed distances", "[mls][sheets]") {
+  // A fin 0.1 thick: at its mid-plane the two normals cancel and n(x) of Eq. (3) is
+  // undefined; g_s says inside (both samples see the point 0.05 behind their planes).
+  PointCloud c;
+  c.points = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -0.1)};
+  c.normals = {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1)};
+  MlsKernel k{1.0};
+  const std::vector<std::uint32_t> nb = {0, 1};
+  const auto mid = evaluate_mls<double>(Eigen::Vector3d(0, 0, -0.05), nb, c.points, c.normals, k, MlsOrder::Gradient);
+  REQUIRE(mid.status == MlsStatus::Ok);
+  const double theta = std::exp(-0.05 * 0.05);
+  CHECK(mid.g == Approx(2 * theta * (-0.05) * 2).epsilon(1e-12));
+  CHECK(mid.g < 0);
+}
+
+namespace {
+
+// Two faces of a slab, z = 0 and z = −t, sampled at random (about 1 sample per s² with
+// s = h/2, the command line's density), each face's normal pointing away from the other
+// (a fin) or towards it (the gap between two parts).
+PointCloud sampled_slab(double t, double h, bool gap, std::uint64_t seed) {
+  const double s = 0.5 * h, half = 8.0 * h;
+  const std::size_t per_face = static_cast<std::size_t>((2 * half / s) * (2 * half / s));
+  Random rng(seed);
+  PointCloud c;
+  for (int face = 0; face < 2; ++face) {
+    const double z = face == 0 ? 0.0 : -t;
+    const double up = (face == 0) != gap ? 1.0 : -1.0;
+    for (std::size_t i = 0; i < per_face; ++i) {
+      c.points.emplace_back(rng.uniform(-half, half), rng.uniform(-half, half), z);
+      c.normals.emplace_back(0.0, 0.0, up);
+    }
+  }
+  return c;
+}
+
+std::vector<double> zeros_along_z(const PointCloud& c, const MlsKernel& k, double lo, double hi) {
+  std::vector<std::uint32_t> nb(c.size());
+  for (std::uint32_t i = 0; i < nb.size(); ++i) nb[i] = i;
+  std::vector<double> zeros;
+  const int steps = 2000;
+  double prev_z = lo, prev_g = 0;
+  for (int i = 0; i <= steps; ++i) {
+    const double z = lo + (hi - lo) * i / steps;
+    const auto e = evaluate_mls<double>(Eigen::Vector3d(0.1, -0.2, z), nb, c.points, c.normals, k, MlsOrder::Value);
+    REQUIRE(e.status == MlsStatus::Ok);
+    const bool on_sheet = on_true_sheet(e, Eigen::Vector3d(0.1, -0.2, z), k.h);
+    if (i > 0 && (prev_g < 0) != (e.g < 0) && on_sheet) zeros.push_back(0.5 * (prev_z + z));
+    prev_z = z;
+    prev_g = e.g;
+  }
+  return zeros;
+}
+
+}  // namespace
+
+TEST_CASE("across a slab thinner than the kernel g has one zero on each face and none between", "[mls][sheets]") {
+  const double h = 1.0;
+  const MlsKernel k{h};
+  // Tolerances: over continuous faces (docs/mls-surface.md, "Thin sheets") g_s thickens a
+  // fin 0.5 h thick by 0.14 h a side (0.26 h measured on this random sampling, hence
+  // 0.3 h), and the paper's g itself puts the faces of a wall or gap 1.2–1.5 h thick
+  // 0.21 h out (f(d) < 0 beyond d = h: the far face pushes the zero away), plus 0.06 h
+  // for the sampling.
+  const double t = GENERATE(0.5, 0.8, 1.2, 2.5);
+  const bool gap = GENERATE(false, true);
+  CAPTURE(t, gap);
+  const double tolerance = (t < 1.0 ? 0.3 : 0.27) * h;
+  const PointCloud c = sampled_slab(t, h, gap, 17);
+  const auto zeros = zeros_along_z(c, k, -t - 0.6 * h, 0.6 * h);
+  REQUIRE(zeros.size() == 2);
+  CHECK(std::abs(zeros[0] + t) <= tolerance);
+  CHECK(std::abs(zeros[1]) <= tolerance);
+  std::vector<std::uint32_t> nb(c.size());
+  for (std::uint32_t i = 0; i < nb.size(); ++i) nb[i] = i;
+  const auto mid =
+      evaluate_mls<double>(Eigen::Vector3d(0.1, -0.2, -0.5 * t), nb, c.points, c.normals, k, MlsOrder::Value);
+  REQUIRE(mid.status == MlsStatus::Ok);
+  CHECK((mid.g > 0) == gap);  // inside a fin, outside across a gap
+}
+
+TEST_CASE("gradient and Hessian of g match central differences where the normals cancel",
+          "[mls][derivatives][sheets]") {
+  const double h = 1.0;
+  const MlsKernel k{h};
+  const PointCloud c = sampled_slab(0.6, h, false, 23);
+  std::vector<std::uint32_t> nb(c.size());
+  for (std::uint32_t i = 0; i < nb.size(); ++i) nb[i] = i;
+  Random rng(31);
+  int blended = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // Inside the slab (the blend) and up to 0.8 h off it (the false sheets' blend).
+    const Vec3L x(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-1.4, 0.8));
+    const auto e = evaluate_mls<long double>(x, nb, c.points, c.normals, k, MlsOrder::Hessian);
+    REQUIRE(e.status == MlsStatus::Ok);
+    const long double a = e.normal_sum / e.weight_sum;
+    if (a < kAgreementFull) ++blended;
+    const long double step = 1e-5L * h;
+    Vec3L fd_grad;
+    Mat3L fd_hess;
+    for (int axis = 0; axis < 3; ++axis) {
+      Vec3L xp = x, xm = x;
+      xp[axis] += step;
+      xm[axis] -= step;
+      const auto ep = evaluate_mls<long double>(xp, nb, c.points, c.normals, k, MlsOrder::Gradient);
+      const auto em = evaluate_mls<long double>(xm, nb, c.points, c.normals, k, MlsOrder::Gradient);
+      fd_grad[axis] = (ep.g - em.g) / (2 * step);
+      fd_hess.col(axis) = (ep.grad - em.grad) / (2 * step);
+    }
+    CAPTURE(static_cast<double>(a));
+    CHECK(static_cast<double>((fd_grad - e.grad).norm() / e.grad.norm()) <= 1e-6);
+    CHECK(static_cast<double>((fd_hess - e.hess).norm() / e.hess.norm()) <= 1e-6);
+  }
+  CHECK(blended >= 10);  // the blend is at work at many of the points
 }

@@ -41,14 +41,21 @@ TEST_CASE("the sphere's equator on the MLS surface is an energy minimum along n 
   CHECK(is_surface_loop(*s.surface, equator));
 }
 
-TEST_CASE("the false zero sheet about h outside the sphere is an energy maximum and no surface loop", "[orientation]") {
+TEST_CASE("outside the sphere g has no false zero sheet about h out", "[orientation]") {
+  // The paper's g = Σ 2 θ_i d_i (1 − d_i²/h²) vanishes again near d = h; blended towards the
+  // samples' signed distances where their spread along n is that large (mls_evaluate.hpp),
+  // it stays positive from 0.3 h to 2 h out along every ray.
   const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
   const double h = s.h;
-  // g = Σ 2 θ_i d_i (1 − d_i²/h²) vanishes again near d = h (docs/mls-surface.md).
-  const std::vector<Eigen::Vector3d> outside = zero_loop(*s.surface, 10.0 + 0.6 * h, 10.0 + 1.6 * h, 200);
-  for (const Eigen::Vector3d& p : outside) REQUIRE(p.norm() > 10.0 + 0.5 * h);
-  CHECK(energy_minimum_fraction(*s.surface, outside) == 0.0);
-  CHECK_FALSE(is_surface_loop(*s.surface, outside));
+  for (int k = 0; k < 200; ++k) {
+    const double a = 2.0 * kPi * k / 200;
+    const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0.0);
+    for (double t = 0.3; t <= 2.0; t += 0.01) {
+      const MlsSample e = s.surface->evaluate((10.0 + t * h) * dir, MlsOrder::Value);
+      REQUIRE(e.status == MlsStatus::Ok);
+      CHECK(e.g > 0);
+    }
+  }
 }
 
 TEST_CASE("the orientation test does not depend on which way the normals point", "[orientation]") {
