@@ -24,6 +24,29 @@ struct DerivativeErrors {
   int points = 0;
 };
 
+// Relative errors of e's gradient and Hessian against central differences at x (step
+// 1e-5 h), the neighbour set held fixed.
+DerivativeErrors relative_errors(const MlsLocal<long double>& e, const Vec3L& x, const std::vector<std::uint32_t>& nb,
+                                 const PointCloud& c, const MlsKernel& kernel) {
+  const long double step = 1e-5L * kernel.h;
+  Vec3L fd_grad;
+  Mat3L fd_hess;
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3L xp = x, xm = x;
+    xp[axis] += step;
+    xm[axis] -= step;
+    const auto ep = evaluate_mls<long double>(xp, nb, c.points, c.normals, kernel, MlsOrder::Gradient);
+    const auto em = evaluate_mls<long double>(xm, nb, c.points, c.normals, kernel, MlsOrder::Gradient);
+    fd_grad[axis] = (ep.g - em.g) / (2 * step);
+    fd_hess.col(axis) = (ep.grad - em.grad) / (2 * step);
+  }
+  DerivativeErrors out;
+  out.grad = static_cast<double>((fd_grad - e.grad).norm() / e.grad.norm());
+  out.hess = static_cast<double>((fd_hess - e.hess).norm() / e.hess.norm());
+  out.points = 1;
+  return out;
+}
+
 DerivativeErrors check_derivatives(ShapeKind kind, std::size_t n, double noise) {
   auto s = test::sampled_surface(kind, n, noise, 11);
   Random rng(5);
@@ -37,22 +60,8 @@ DerivativeErrors check_derivatives(ShapeKind kind, std::size_t n, double noise) 
     const auto e =
         evaluate_mls<long double>(xl, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(), MlsOrder::Hessian);
     REQUIRE(e.status == MlsStatus::Ok);
-    const long double step = 1e-5L * s.h;
-    Vec3L fd_grad;
-    Mat3L fd_hess;
-    for (int c = 0; c < 3; ++c) {
-      Vec3L xp = xl, xm = xl;
-      xp[c] += step;
-      xm[c] -= step;
-      const auto ep =
-          evaluate_mls<long double>(xp, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(), MlsOrder::Gradient);
-      const auto em =
-          evaluate_mls<long double>(xm, nb, s.cloud.points, s.cloud.normals, s.surface->kernel(), MlsOrder::Gradient);
-      fd_grad[c] = (ep.g - em.g) / (2 * step);
-      fd_hess.col(c) = (ep.grad - em.grad) / (2 * step);
-    }
-    const double eg = static_cast<double>((fd_grad - e.grad).norm() / e.grad.norm());
-    const double eh = static_cast<double>((fd_hess - e.hess).norm() / e.hess.norm());
+    const DerivativeErrors here = relative_errors(e, xl, nb, s.cloud, s.surface->kernel());
+    const double eg = here.grad, eh = here.hess;
     worst.grad = std::max(worst.grad, eg);
     worst.hess = std::max(worst.hess, eh);
     ++worst.points;
@@ -210,21 +219,10 @@ TEST_CASE("gradient and Hessian of g match central differences where the normals
     REQUIRE(e.status == MlsStatus::Ok);
     const long double a = e.normal_sum / e.weight_sum;
     if (a < kAgreementFull) ++blended;
-    const long double step = 1e-5L * h;
-    Vec3L fd_grad;
-    Mat3L fd_hess;
-    for (int axis = 0; axis < 3; ++axis) {
-      Vec3L xp = x, xm = x;
-      xp[axis] += step;
-      xm[axis] -= step;
-      const auto ep = evaluate_mls<long double>(xp, nb, c.points, c.normals, k, MlsOrder::Gradient);
-      const auto em = evaluate_mls<long double>(xm, nb, c.points, c.normals, k, MlsOrder::Gradient);
-      fd_grad[axis] = (ep.g - em.g) / (2 * step);
-      fd_hess.col(axis) = (ep.grad - em.grad) / (2 * step);
-    }
+    const DerivativeErrors here = relative_errors(e, x, nb, c, k);
     CAPTURE(static_cast<double>(a));
-    CHECK(static_cast<double>((fd_grad - e.grad).norm() / e.grad.norm()) <= 1e-6);
-    CHECK(static_cast<double>((fd_hess - e.hess).norm() / e.hess.norm()) <= 1e-6);
+    CHECK(here.grad <= 1e-6);
+    CHECK(here.hess <= 1e-6);
   }
   CHECK(blended >= 10);  // the blend is at work at many of the points
 }
