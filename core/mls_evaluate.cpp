@@ -16,9 +16,12 @@
 //          + θ_i f'_i H(d_i)
 //   and T(w) = H(w·n) with w held fixed, from n = m/|m| (see hessian_of_projection).
 //
-// Departure from the paper, where the normals cancel (mls_evaluate.hpp, "Thin sheets"):
-//   a = |m| / W, W = Σ θ_i,  g_s = Σ 2 θ_i (r_i·v_i),  α = S((a − a_lo) / (a_hi − a_lo))
-//   g = α g_AK + (1 − α) g_s, S the quintic smoothstep, so g stays C².
+// Departure from the paper, where the normals cancel or the samples spread about h along n
+// (mls_evaluate.hpp, "Thin sheets"):
+//   a = |m| / W, W = Σ θ_i,  u = (Σ θ_i d_i²) / (W h²) (the weighted sum above with F = d²),
+//   g_s = Σ 2 θ_i (r_i·v_i),  α = S((a − a_lo)/(a_hi − a_lo)) · (1 − S((u − u_lo)/(u_hi − u_lo)))
+//   g = α g_AK + (1 − α) g_s, S the quintic smoothstep, so g stays C²; the derivatives of u
+//   and α follow by the quotient and product rules (Jet below).
 //   ∇g_s = 2m + Σ 4 θ'_i (r_i·v_i) r_i
 //   H(g_s) = 2 (J_m + J_mᵀ) + Σ 2 (r_i·v_i) H(θ_i)
 //   ∇|m| = J_mᵀ n,  H(|m|) = (Σ_k m_k H(m_k) + J_mᵀ J_m) / |m| − ∇|m| ∇|m|ᵀ / |m|
@@ -29,6 +32,7 @@
 #include "core/mls_evaluate.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace mlslice {
 
@@ -333,6 +337,9 @@ MlsLocal<T> evaluate_mls(const Vec3<T>& x, const std::vector<std::uint32_t>& nei
     out.grad = s.grad;
     out.hess = s.hess;
     if (want_grad && s.grad.norm() > T(0)) out.n = s.grad.normalized();
+    // No n(x) to measure the samples' spread along: a zero here is not taken for the
+    // surface (on_true_sheet).
+    out.spread = std::numeric_limits<T>::infinity();
     return out;
   }
   const Vec3<T> n = sums.m / mu;  // Eq. (3)

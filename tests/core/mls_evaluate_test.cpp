@@ -135,6 +135,7 @@ TEST_CASE("where the normals cancel exactly g is the samples' signed distances",
   const double theta = std::exp(-0.05 * 0.05);
   CHECK(mid.g == Approx(2 * theta * (-0.05) * 2).epsilon(1e-12));
   CHECK(mid.g < 0);
+  CHECK_FALSE(on_true_sheet(mid, Eigen::Vector3d(0, 0, -0.05), k.h));  // no n(x) there: no surface
 }
 
 namespace {
