@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/uniform_grid_index.hpp"
@@ -102,6 +103,109 @@ class TrackMemory {
   double inv_;
   std::unordered_map<std::uint64_t, Visit> cells_;
 };
+
+// Open pieces whose ends meet across gaps of the zero set: piece P's last point within
+// MarchOptions::join_gap_factor h of piece Q's first (every piece runs the marching's
+// way, so P continues into Q; Q may be P itself), the closest pairs first, each end used
+// once. A chain of pieces that comes back to its first is one closed contour when it is
+// more than kJoinLengthFactor times as long as its gaps together (march_contour's rule
+// for a piece's own ends). Measured on the corpus LetterBlock (100k points, h = 1.92 mm): at
+// each acute wedge of material between the strokes of its "M" pocket the zero set folds
+// into a false sheet and the march is lost, so the pocket's contour came in two pieces,
+// each lost at both wedges' tips, and was dropped on 41 of 100 layers. Before it is lost
+// the march can run along the fold: the ends across a tip were 0.9-2.9 h apart, hence
+// the default of 4 h.
+constexpr double kJoinLengthFactor = 10.0;
+
+double polyline_length(const std::vector<Eigen::Vector3d>& p) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) len += (p[i] - p[i - 1]).norm();
+  return len;
+}
+
+// An open piece's ends can lie off the surface: before it is lost a march can run along
+// a false sheet (at the boxes' convex vertical edges, where the zero set bulges out, 3 h
+// off the box's side with 20k samples). Its end points with no sample within
+// kJoinSupportRadius h are dropped before the ends are matched.
+constexpr double kJoinSupportRadius = 1.0;
+
+void trim_unsupported_ends(const MlsSurface& surface, Contour& c) {
+  std::vector<std::uint32_t> hits;
+  const auto supported = [&](const Eigen::Vector3d& p) {
+    surface.index().radius_search(p, kJoinSupportRadius * surface.h(), hits);
+    return !hits.empty();
+  };
+  std::size_t last = c.points.size();
+  while (last > 0 && !supported(c.points[last - 1])) --last;
+  std::size_t first = 0;
+  while (first < last && !supported(c.points[first])) ++first;
+  c.points = std::vector<Eigen::Vector3d>(c.points.begin() + static_cast<std::ptrdiff_t>(first),
+                                          c.points.begin() + static_cast<std::ptrdiff_t>(last));
+}
+
+// For each open piece, the piece its last point continues into (-1: none), and the gap.
+std::vector<std::pair<int, double>> match_piece_ends(const std::vector<Contour>& found, double max_gap) {
+  struct End {
+    double gap;
+    int from, to;
+  };
+  std::vector<End> pairs;
+  for (std::size_t a = 0; a < found.size(); ++a) {
+    if (found[a].status != ContourStatus::Open || found[a].points.size() < 2) continue;
+    for (std::size_t b = 0; b < found.size(); ++b) {
+      if (found[b].status != ContourStatus::Open || found[b].points.size() < 2) continue;
+      const double gap = (found[a].points.back() - found[b].points.front()).norm();
+      if (gap < max_gap) pairs.push_back({gap, static_cast<int>(a), static_cast<int>(b)});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const End& x, const End& y) { return std::tie(x.gap, x.from, x.to) < std::tie(y.gap, y.from, y.to); });
+  std::vector<std::pair<int, double>> next(found.size(), {-1, 0.0});
+  std::vector<bool> entered(found.size(), false);
+  for (const End& e : pairs) {
+    if (next[e.from].first >= 0 || entered[e.to]) continue;
+    next[e.from] = {e.to, e.gap};
+    entered[e.to] = true;
+  }
+  return next;
+}
+
+// Joins the open pieces of `found` that close into chains (each chain's first piece
+// becomes the closed contour, the others are marked Failed); returns how many pieces
+// were joined.
+int join_open_pieces(const MlsSurface& surface, std::vector<Contour>& found, double max_gap) {
+  for (Contour& c : found)
+    if (c.status == ContourStatus::Open) trim_unsupported_ends(surface, c);
+  const std::vector<std::pair<int, double>> next = match_piece_ends(found, max_gap);
+  std::vector<bool> seen(found.size(), false);
+  int joined = 0;
+  for (std::size_t first = 0; first < found.size(); ++first) {
+    if (seen[first] || next[first].first < 0) continue;
+    std::vector<int> chain;
+    double gaps = 0.0, widest = 0.0;
+    int k = static_cast<int>(first);
+    while (k >= 0 && !seen[k]) {
+      seen[k] = true;
+      chain.push_back(k);
+      gaps += next[k].second;
+      widest = std::max(widest, next[k].second);
+      k = next[k].first;
+    }
+    if (k != static_cast<int>(first)) continue;  // not a cycle
+    std::vector<Eigen::Vector3d> points;
+    for (int piece : chain) points.insert(points.end(), found[piece].points.begin(), found[piece].points.end());
+    const double len = polyline_length(points) + gaps;
+    if (len <= kJoinLengthFactor * gaps) continue;
+    Contour& c = found[first];
+    c.points = std::move(points);
+    c.status = ContourStatus::Closed;
+    c.length = len;
+    c.gap = widest;
+    for (std::size_t i = 1; i < chain.size(); ++i) found[chain[i]].status = ContourStatus::Failed;
+    joined += static_cast<int>(chain.size());
+  }
+  return joined;
+}
 
 }  // namespace
 
@@ -222,14 +326,12 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
     // max_gap_factor h, and that is much longer than the gap, is closed by the chord, the
     // sub-contours merged as in the paper's Figure 5.
     const double gap = c.points.size() > 2 ? (c.points.front() - c.points.back()).norm() : INFINITY;
-    double len = 0.0;
-    for (std::size_t i = 1; i < c.points.size(); ++i) len += (c.points[i] - c.points[i - 1]).norm();
-    if (gap < options.max_gap_factor * surface.h() && len > 10.0 * gap) {
+    if (gap < options.max_gap_factor * surface.h() && polyline_length(c.points) > kJoinLengthFactor * gap) {
       c.status = ContourStatus::Closed;
       c.gap = gap;
     }
   }
-  for (std::size_t i = 1; i < c.points.size(); ++i) c.length += (c.points[i] - c.points[i - 1]).norm();
+  c.length = polyline_length(c.points);
   if (c.status == ContourStatus::Closed && c.points.size() > 1) c.length += (c.points.front() - c.points.back()).norm();
   return c;
 }
@@ -274,6 +376,7 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
     reindex();
     found.push_back(std::move(c));
   }
+  if (march.join_gap_factor > 0) open -= join_open_pieces(surface, found, march.join_gap_factor * h);
   found.erase(
       std::remove_if(found.begin(), found.end(), [](const Contour& c) { return c.status != ContourStatus::Closed; }),
       found.end());

@@ -41,6 +41,9 @@ struct MarchOptions {
   double max_step_factor = 0.5;  // longest step, relative to h
   std::size_t max_points = 2000000;
   double max_gap_factor = 2.0;  // an open piece whose ends are closer than this x h is closed
+  // march_from_seeds: open pieces whose ends meet within this x h are joined into closed
+  // contours (contour_march.cpp, join_open_pieces); 0: never.
+  double join_gap_factor = 4.0;
 };
 
 enum class PlanePointStatus { Ok, NoSurface, Tangent };
