@@ -104,17 +104,20 @@ class TrackMemory {
   std::unordered_map<std::uint64_t, Visit> cells_;
 };
 
-// Open pieces whose ends meet across gaps of the zero set: piece P's last point within
+// Open pieces whose ends meet across gaps of the zero set (a departure from the paper,
+// which merges sub-contours only at saddles, Figure 5): piece P's last point within
 // MarchOptions::join_gap_factor h of piece Q's first (every piece runs the marching's
-// way, so P continues into Q; Q may be P itself), the closest pairs first, each end used
-// once. A chain of pieces that comes back to its first is one closed contour when it is
-// more than kJoinLengthFactor times as long as its gaps together (march_contour's rule
-// for a piece's own ends). Measured on the corpus LetterBlock (100k points, h = 1.92 mm): at
+// way, so P continues into Q; Q may be P itself), over all pairs the closest first, each
+// end used once; pieces stopped at a saddle are not joined. A chain of pieces that comes
+// back to its first is one closed contour when the pieces are more than
+// kJoinLengthFactor times as long as the gaps together (march_contour's rule for a
+// piece's own ends). Measured on the corpus LetterBlock (100k points, h = 1.92 mm): at
 // each acute wedge of material between the strokes of its "M" pocket the zero set folds
 // into a false sheet and the march is lost, so the pocket's contour came in two pieces,
-// each lost at both wedges' tips, and was dropped on 41 of 100 layers. Before it is lost
-// the march can run along the fold: the ends across a tip were 0.9-2.9 h apart, hence
-// the default of 4 h.
+// each lost at both wedges' tips, and was dropped on 41 of 100 layers (kJoinGapFactor).
+// Not guarded: two contours each broken at the same place (a hole beside the outline, a
+// wall thinner than the gap) could be joined into one; the layer's count against ζ(z)
+// then flags it.
 constexpr double kJoinLengthFactor = 10.0;
 
 double polyline_length(const std::vector<Eigen::Vector3d>& p) {
@@ -143,6 +146,8 @@ void trim_unsupported_ends(const MlsSurface& surface, Contour& c) {
                                           c.points.begin() + static_cast<std::ptrdiff_t>(last));
 }
 
+bool joinable(const Contour& c) { return c.status == ContourStatus::Open && !c.at_saddle && c.points.size() >= 2; }
+
 // For each open piece, the piece its last point continues into (-1: none), and the gap.
 std::vector<std::pair<int, double>> match_piece_ends(const std::vector<Contour>& found, double max_gap) {
   struct End {
@@ -151,9 +156,9 @@ std::vector<std::pair<int, double>> match_piece_ends(const std::vector<Contour>&
   };
   std::vector<End> pairs;
   for (std::size_t a = 0; a < found.size(); ++a) {
-    if (found[a].status != ContourStatus::Open || found[a].points.size() < 2) continue;
+    if (!joinable(found[a])) continue;
     for (std::size_t b = 0; b < found.size(); ++b) {
-      if (found[b].status != ContourStatus::Open || found[b].points.size() < 2) continue;
+      if (!joinable(found[b])) continue;
       const double gap = (found[a].points.back() - found[b].points.front()).norm();
       if (gap < max_gap) pairs.push_back({gap, static_cast<int>(a), static_cast<int>(b)});
     }
@@ -193,13 +198,16 @@ int join_open_pieces(const MlsSurface& surface, std::vector<Contour>& found, dou
     }
     if (k != static_cast<int>(first)) continue;  // not a cycle
     std::vector<Eigen::Vector3d> points;
-    for (int piece : chain) points.insert(points.end(), found[piece].points.begin(), found[piece].points.end());
-    const double len = polyline_length(points) + gaps;
-    if (len <= kJoinLengthFactor * gaps) continue;
+    double pieces_length = 0.0;
+    for (int piece : chain) {
+      points.insert(points.end(), found[piece].points.begin(), found[piece].points.end());
+      pieces_length += polyline_length(found[piece].points);
+    }
+    if (pieces_length <= kJoinLengthFactor * gaps) continue;
     Contour& c = found[first];
+    c.length = polyline_length(points) + (points.front() - points.back()).norm();
     c.points = std::move(points);
     c.status = ContourStatus::Closed;
-    c.length = len;
     c.gap = widest;
     for (std::size_t i = 1; i < chain.size(); ++i) found[chain[i]].status = ContourStatus::Failed;
     joined += static_cast<int>(chain.size());
@@ -311,13 +319,15 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
   const PlanePoint start = refine_on_plane(surface, plane, seed);
   if (start.status != PlanePointStatus::Ok) return c;
   std::vector<Eigen::Vector3d> forward{start.x};
-  if (march_one_way(surface, plane, start, 1.0, options, forward).end == MarchEnd::Closed) {
+  const MarchEnd ahead = march_one_way(surface, plane, start, 1.0, options, forward).end;
+  if (ahead == MarchEnd::Closed) {
     c.status = ContourStatus::Closed;
     c.points = std::move(forward);
   } else {
     std::vector<Eigen::Vector3d> backward;
-    march_one_way(surface, plane, start, -1.0, options, backward);
+    const MarchEnd behind = march_one_way(surface, plane, start, -1.0, options, backward).end;
     c.status = ContourStatus::Open;
+    c.at_saddle = ahead == MarchEnd::AtSaddle || behind == MarchEnd::AtSaddle;
     c.points.assign(backward.rbegin(), backward.rend());
     c.points.insert(c.points.end(), forward.begin(), forward.end());
     // The two ends met across a gap of the zero set (measured at the box-with-hole's

@@ -36,14 +36,22 @@ struct SlicePlane {
 // The longest step and the seed-test radius allowed at x (see SlicePlane::near_saddles).
 double neck_limit(const SlicePlane& plane, const Eigen::Vector3d& x, double h, double otherwise);
 
+// Where the slicer joins open pieces (MarchOptions::join_gap_factor): at the tips of acute
+// wedges of material (18-19 degrees, the corpus LetterBlock, 100k points, h = 1.92 mm) the
+// ends of the pieces on either side of a tip were 0.9-2.9 h apart, the march having run
+// along a fold of the zero set before it was lost.
+constexpr double kJoinGapFactor = 4.0;
+
 struct MarchOptions {
   double chord_tol = 0.005;      // mm: chord error bound, also the floor on vertex spacing
   double max_step_factor = 0.5;  // longest step, relative to h
   std::size_t max_points = 2000000;
   double max_gap_factor = 2.0;  // an open piece whose ends are closer than this x h is closed
   // march_from_seeds: open pieces whose ends meet within this x h are joined into closed
-  // contours (contour_march.cpp, join_open_pieces); 0: never.
-  double join_gap_factor = 4.0;
+  // contours (contour_march.cpp, join_open_pieces); 0, the default: never. The slicer
+  // joins at kJoinGapFactor (SliceOptions); the analysis does not (with joined pieces its
+  // contours by a degenerate region made the corpus text block genus 3 for 1).
+  double join_gap_factor = 0.0;
 };
 
 enum class PlanePointStatus { Ok, NoSurface, Tangent };
@@ -79,7 +87,8 @@ struct Contour {
   ContourStatus status = ContourStatus::Failed;
   std::vector<Eigen::Vector3d> points;  // closed: first point not repeated
   double length = 0.0;
-  double gap = 0.0;  // > 0: closed across a gap of the zero set this long (mm)
+  double gap = 0.0;        // > 0: closed across a gap (the widest, if joined from pieces) this long (mm)
+  bool at_saddle = false;  // Open: a march stopped next to a saddle on the plane (never joined)
 };
 
 // Marches from `seed` (a point near plane ∩ surface) forward until the loop closes; if it
@@ -91,9 +100,11 @@ Contour march_contour(const MlsSurface& surface, const SlicePlane& plane, const 
                       const MarchOptions& options = {});
 
 // Marches a contour from each seed that does not lie on a contour already marched (within
-// 0.5 h) or on one of `known`, in seed order. Returns `known` followed by the closed
-// contours marched; pieces that do not close (the plane touches a critical point, or an
-// artefact sheet near a sharp edge) are counted in `open`.
+// 0.5 h) or on one of `known` (closed contours), in seed order. With
+// march.join_gap_factor > 0, pieces that do not close are then joined where their ends
+// meet (a contour so joined is closed across chords; `gap` is the widest). Returns
+// `known` followed by the closed contours; the pieces that still do not close (the plane
+// touches a critical point, or an artefact sheet near a sharp edge) are counted in `open`.
 std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlane& plane,
                                       const std::vector<Eigen::Vector3d>& seeds, const MarchOptions& march, int& open,
                                       const std::vector<Contour>& known = {});

@@ -336,10 +336,6 @@ EntityResult build_critical_entities(const MlsSurface& surface, const HeightFunc
   // march them coarsely (chord error 0.05 h), which also keeps noisy surfaces cheap.
   EntityOptions o = options;
   if (o.march.chord_tol <= 0) o.march.chord_tol = 0.05 * h;
-  // Pieces are not joined here: a region's Δ counts the contours its own plane crosses,
-  // and with joined pieces (their first version, before unsupported ends were trimmed)
-  // the corpus text block came out genus 3 for 1 (100k points).
-  o.march.join_gap_factor = 0.0;
   std::vector<Eigen::Vector3d> xs;
   for (const RefinedPoint& p : refined) xs.push_back(p.x);
   const std::vector<std::size_t> unique = dedupe(xs, o.merge_factor * h);

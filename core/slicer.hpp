@@ -58,7 +58,12 @@ struct Layer {
 };
 
 struct SliceOptions {
-  MarchOptions march;           // chord_tol: --chord-tol (default 0.005 mm)
+  // chord_tol: --chord-tol (default 0.005 mm); open pieces joined at kJoinGapFactor h.
+  MarchOptions march = [] {
+    MarchOptions m;
+    m.join_gap_factor = kJoinGapFactor;
+    return m;
+  }();
   bool bias_correction = true;  // core/bias_correction.hpp; --no-bias-correction
   unsigned threads = 0;
   // Called after each layer with (layers done, total), from any thread, one call at a time.

@@ -97,9 +97,11 @@ TEST_CASE("a contour lost at two acute tips is joined across both gaps", "[march
   for (const Eigen::Vector3d& seed : {Eigen::Vector3d(-2.5, 10, 0), Eigen::Vector3d(2.5, -10, 0)})
     CHECK(march_contour(surface, plane, seed).status == ContourStatus::Open);
   int open = 0;
+  MarchOptions join;
+  join.join_gap_factor = kJoinGapFactor;
   const std::vector<Contour> found = march_from_seeds(
-      surface, plane, {Eigen::Vector3d(-2.5, 10, 0), Eigen::Vector3d(2.5, -10, 0), Eigen::Vector3d(2.5, 10, 0)},
-      MarchOptions{}, open);
+      surface, plane, {Eigen::Vector3d(-2.5, 10, 0), Eigen::Vector3d(2.5, -10, 0), Eigen::Vector3d(2.5, 10, 0)}, join,
+      open);
   REQUIRE(found.size() == 1);
   CHECK(open == 0);
   const Contour& contour = found.front();
