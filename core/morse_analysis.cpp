@@ -106,22 +106,41 @@ std::vector<std::string> combinatorial_failures(const CombinatorialAnalysis& c) 
   return own;
 }
 
+double max_pocket_area(const CombinatorialAnalysis& c) { return kMaxPocketArea * c.surface.h * c.surface.h; }
+
+std::string pocket_failure(const MorseAnalysis& a, double limit) {
+  std::ostringstream s;
+  s << "the combinatorial surface has " << a.pocket_area << " mm² that is no part of the MLS surface (pockets "
+    << "of g inside walls thinner than the kernel, more than " << limit << " mm²), around (" << a.pocket_at.x() << ", "
+    << a.pocket_at.y() << ", " << a.pocket_at.z() << "): its genus counts their handles";
+  return s.str();
+}
+
+std::string disagreement(const MorseAnalysis& a, const SurfaceTopology& t) {
+  std::ostringstream s;
+  s << "the critical points give genus " << a.genus << " and " << a.components
+    << " component(s), the combinatorial surface genus " << t.genus << " and " << t.counted;
+  return s.str();
+}
+
 }  // namespace
 
 // Genus, components, the source of ζ and the final verdict. When the critical points pass
-// every check they stay the analysis's, and the combinatorial surface must agree with
-// them. When they fail and the combinatorial surface is closed, its topology is the
-// analysis's (exact by construction: docs/morse-analysis.md) and the critical-point
-// failures become warnings: on flat faces, creases and facets the smooth system has no
-// isolated solutions and they fail on parts whose topology is right (measured: every
-// corpus part with flat faces). Without a closed combinatorial surface the paper's
-// verdict stands.
+// every check they stay the analysis's, and the combinatorial surface, where its own
+// checks hold, must agree with them. When they fail and the combinatorial surface is
+// closed, its topology is the analysis's (exact by construction: docs/morse-analysis.md)
+// and the critical-point failures become warnings: on flat faces, creases and facets the
+// smooth system has no isolated solutions and they fail on parts whose topology is right
+// (measured: every corpus part with flat faces). Without a closed combinatorial surface
+// the paper's verdict stands.
 void settle_topology(MorseAnalysis& a) {
   const CombinatorialAnalysis* c = a.combinatorial.get();
   const bool closed = c && c->surface.status == CombinatorialStatus::Ok && c->topology.boundary_edges == 0;
   if (closed) {
     const SurfaceTopology& t = c->topology;
     std::vector<std::string> own = combinatorial_failures(*c);
+    const double pocket_limit = max_pocket_area(*c);
+    const bool pockets = a.pocket_area > pocket_limit;
     // The critical points' checks can all hold with a wrong count of minima and maxima;
     // then their component count parts from the samples' own (an independent count) while
     // the combinatorial surface's matches it, and the critical points are the wrong ones
@@ -135,30 +154,35 @@ void settle_topology(MorseAnalysis& a) {
         << " part(s)";
       a.failures.push_back(s.str());
     }
-    if (a.failures.empty() && (t.genus != a.genus || static_cast<int>(t.counted) != a.components)) {
-      std::ostringstream s;
-      s << "the critical points give genus " << a.genus << " and " << a.components
-        << " component(s), the combinatorial surface genus " << t.genus << " and " << t.counted;
-      own.push_back(s.str());
-    } else if (!a.failures.empty() && own.empty()) {
-      for (const std::string& f : a.failures) a.warnings.push_back("critical points: " + f);
-      a.failures.clear();
-      a.zeta_source = ZetaSource::CombinatorialSurface;
-      a.euler_characteristic = t.euler;
-      a.components = static_cast<int>(t.counted);
-      a.genus = t.genus;
+    const bool disagree = t.genus != a.genus || static_cast<int>(t.counted) != a.components;
+    if (a.failures.empty() && disagree && (!own.empty() || pockets)) {
+      // A referee that fails its own checks referees nothing: critical points that pass
+      // every check and disagree with such a surface stay the analysis's, the surface's
+      // failures and the disagreement warnings. Measured on Debian's LetterBlock (100k
+      // points): at the acute wedges between the strokes of its "M" pocket the surface has
+      // 161 mm² far from every sample and 106 mm² of pockets, hence genus 4, while the
+      // critical points' genus 0 and their ζ(z) are right on all 100 layers. Where the two
+      // agree, the surface's failures stand: both can count the same false handles.
+      if (pockets) own.push_back(pocket_failure(a, pocket_limit));
+      own.push_back(disagreement(a, t));
+      for (const std::string& f : own) a.warnings.push_back("no referee: " + f);
+      own.clear();
+    } else {
+      if (a.failures.empty() && disagree) {
+        own.push_back(disagreement(a, t));
+      } else if (!a.failures.empty() && own.empty()) {
+        for (const std::string& f : a.failures) a.warnings.push_back("critical points: " + f);
+        a.failures.clear();
+        a.zeta_source = ZetaSource::CombinatorialSurface;
+        a.euler_characteristic = t.euler;
+        a.components = static_cast<int>(t.counted);
+        a.genus = t.genus;
+      }
+      // After the choice of ζ's source: pockets make the genus wrong, not the layers'
+      // loops, which are tested one by one (core/slicer.cpp, level_loops).
+      if (pockets) own.push_back(pocket_failure(a, pocket_limit));
     }
     a.failures.insert(a.failures.end(), own.begin(), own.end());
-    // After the choice of ζ's source: pockets make the genus wrong, not the layers' loops,
-    // which are tested one by one (core/slicer.cpp, level_loops).
-    const double pocket_limit = kMaxPocketArea * c->surface.h * c->surface.h;
-    if (a.pocket_area > pocket_limit) {
-      std::ostringstream s;
-      s << "the combinatorial surface has " << a.pocket_area << " mm² that is no part of the MLS surface (pockets "
-        << "of g inside walls thinner than the kernel, more than " << pocket_limit << " mm²), around ("
-        << a.pocket_at.x() << ", " << a.pocket_at.y() << ", " << a.pocket_at.z() << "): its genus counts their handles";
-      a.failures.push_back(s.str());
-    }
   } else if (c) {
     std::ostringstream s;
     if (c->surface.status == CombinatorialStatus::TooLarge)
@@ -212,7 +236,7 @@ bool combinatorial_settles(const MorseAnalysis& a) {
   if (c.surface.status != CombinatorialStatus::Ok || c.topology.boundary_edges != 0) return false;
   if (c.topology.counted == 0) return false;  // nothing counts: no topology, no height range
   if (!combinatorial_failures(c).empty()) return false;
-  return a.pocket_area <= kMaxPocketArea * c.surface.h * c.surface.h;
+  return a.pocket_area <= max_pocket_area(c);
 }
 
 // TopologyRoute::CombinatorialFirst when the combinatorial surface settles the topology:

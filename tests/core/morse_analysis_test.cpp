@@ -70,6 +70,42 @@ TEST_CASE("a genus the two analyses disagree on, with no referee, is a failed ch
   CHECK(a.zeta_source == ZetaSource::CriticalPoints);
 }
 
+TEST_CASE("a combinatorial surface that fails its own checks referees nothing", "[morse][settle]") {
+  // Debian's LetterBlock at 100k points: the critical points pass with genus 0 (the mesh's),
+  // the surface has area far from the samples and pockets at the wedges of its "M" and
+  // genus 4. The critical points stay the analysis's; the surface's failures and the
+  // disagreement are warnings ("no referee: ...").
+  auto c = std::const_pointer_cast<CombinatorialAnalysis>(closed_surface(4));
+  c->surface.h = 2.0;
+  c->topology.far_area = 12.0;
+  c->topology.far_at = Eigen::Vector3d(1, 2, 3);
+  MorseAnalysis points = passing_points(0, 1, 1);
+  points.pocket_area = 100.0;
+  points.pocket_at = Eigen::Vector3d(4, 5, 6);
+  const MorseAnalysis a = settled(points, c);
+  CHECK(a.failures.empty());
+  CHECK(a.zeta_source == ZetaSource::CriticalPoints);
+  CHECK(a.genus == 0);
+  CHECK(a.warnings == std::vector<std::string>{
+                          "no referee: the combinatorial surface has 12 mm² farther than 1 h "
+                          "from every sample (more than 8 mm²), around (1, 2, 3)",
+                          "no referee: the combinatorial surface has 100 mm² that is no part "
+                          "of the MLS surface (pockets of g inside walls thinner than the kernel, more than 80 mm²), "
+                          "around (4, 5, 6): its genus counts their handles",
+                          "no referee: the critical points give genus 0 and 1 component(s), "
+                          "the combinatorial surface genus 4 and 1"});
+  // Where the two agree, the surface's failures stand: both can count the same false
+  // handles.
+  MorseAnalysis agreeing = passing_points(4, 1, 1);
+  agreeing.pocket_area = 100.0;
+  const MorseAnalysis b = settled(agreeing, c);
+  REQUIRE(b.failures.size() == 2);
+  CHECK(b.failures[0] ==
+        "the combinatorial surface has 12 mm² farther than 1 h from every sample (more than 8 mm²), around (1, 2, 3)");
+  CHECK(b.failures[1].rfind("the combinatorial surface has 100 mm² that is no part of the MLS surface", 0) == 0);
+  CHECK(b.warnings.empty());
+}
+
 TEST_CASE("an open combinatorial surface leaves the critical points' failures standing", "[morse][settle]") {
   MorseAnalysis a = passing_points(1, 1, 1);
   a.failures.push_back("the Euler identity fails");
