@@ -123,6 +123,83 @@ std::string disagreement(const MorseAnalysis& a, const SurfaceTopology& t) {
   return s.str();
 }
 
+// The critical points' checks can all hold with a wrong count of minima and maxima; then
+// their component count parts from the samples' own (an independent count) while the
+// combinatorial surface's matches it, and the critical points are the wrong ones (seen
+// once: 3 components for 1 on the corpus stairs, in the sheet-weight trial of
+// docs/mls-surface.md).
+void check_points_against_parts(MorseAnalysis& a, const SurfaceTopology& t) {
+  const bool points_miscount =
+      static_cast<std::size_t>(a.components) != a.sample_parts && t.counted == a.sample_parts && t.genus >= 0;
+  if (!a.failures.empty() || !points_miscount) return;
+  std::ostringstream s;
+  s << "the critical points give " << a.components << " component(s), the samples form " << a.sample_parts
+    << " part(s)";
+  a.failures.push_back(s.str());
+}
+
+// The combinatorial surface's topology is the analysis's; the critical points' failures
+// become warnings.
+void take_surface_topology(MorseAnalysis& a, const SurfaceTopology& t) {
+  for (const std::string& f : a.failures) a.warnings.push_back("critical points: " + f);
+  a.failures.clear();
+  a.zeta_source = ZetaSource::CombinatorialSurface;
+  a.euler_characteristic = t.euler;
+  a.components = static_cast<int>(t.counted);
+  a.genus = t.genus;
+}
+
+// settle_topology against a closed combinatorial surface.
+void settle_against_surface(MorseAnalysis& a, const CombinatorialAnalysis& c) {
+  const SurfaceTopology& t = c.topology;
+  std::vector<std::string> own = combinatorial_failures(c);
+  const double pocket_limit = max_pocket_area(c);
+  const bool pockets = a.pocket_area > pocket_limit;
+  check_points_against_parts(a, t);
+  const bool points_hold = a.failures.empty();
+  const bool disagree = t.genus != a.genus || static_cast<int>(t.counted) != a.components;
+  if (points_hold && disagree && (!own.empty() || pockets)) {
+    // A referee that fails its own checks referees nothing: critical points that pass
+    // every check and disagree with such a surface stay the analysis's, the surface's
+    // failures and the disagreement warnings. Measured on Debian's LetterBlock (100k
+    // points): at the acute wedges between the strokes of its "M" pocket the surface has
+    // 161 mm² far from every sample and 106 mm² of pockets, hence genus 4, while the
+    // critical points' genus 0 and their ζ(z) are right on all 100 layers. Where the two
+    // agree, the surface's failures stand: both can count the same false handles.
+    if (pockets) own.push_back(pocket_failure(a, pocket_limit));
+    own.push_back(disagreement(a, t));
+    for (const std::string& f : own) a.warnings.push_back("no referee: " + f);
+    return;
+  }
+  if (points_hold && disagree)
+    own.push_back(disagreement(a, t));
+  else if (!points_hold && own.empty())
+    take_surface_topology(a, t);
+  // After the choice of ζ's source: pockets make the genus wrong, not the layers' loops,
+  // which are tested one by one (core/slicer.cpp, level_loops).
+  if (pockets) own.push_back(pocket_failure(a, pocket_limit));
+  a.failures.insert(a.failures.end(), own.begin(), own.end());
+}
+
+std::string unclosed_surface_failure(const CombinatorialAnalysis& c) {
+  std::ostringstream s;
+  if (c.surface.status == CombinatorialStatus::TooLarge)
+    s << "the combinatorial surface needs more grid cells than allowed (cell " << c.surface.cell << " mm)";
+  else
+    s << "the combinatorial surface is not closed (" << c.topology.boundary_edges << " boundary edges)";
+  return s.str();
+}
+
+// Independent of both topologies: the samples' own parts (docs/morse-analysis.md).
+void check_sample_parts(MorseAnalysis& a) {
+  if (static_cast<std::size_t>(a.components) == a.sample_parts) return;
+  std::ostringstream s;
+  s << (a.zeta_source == ZetaSource::CombinatorialSurface ? "the combinatorial surface" : "the Reeb graph") << " has "
+    << a.components << " component(s) but the samples form " << a.sample_parts
+    << " separate part(s) (neighbours within " << kSamplePartsRadius << " h)";
+  a.failures.push_back(s.str());
+}
+
 }  // namespace
 
 // Genus, components, the source of ζ and the final verdict. When the critical points pass
@@ -135,71 +212,11 @@ std::string disagreement(const MorseAnalysis& a, const SurfaceTopology& t) {
 // the paper's verdict stands.
 void settle_topology(MorseAnalysis& a) {
   const CombinatorialAnalysis* c = a.combinatorial.get();
-  const bool closed = c && c->surface.status == CombinatorialStatus::Ok && c->topology.boundary_edges == 0;
-  if (closed) {
-    const SurfaceTopology& t = c->topology;
-    std::vector<std::string> own = combinatorial_failures(*c);
-    const double pocket_limit = max_pocket_area(*c);
-    const bool pockets = a.pocket_area > pocket_limit;
-    // The critical points' checks can all hold with a wrong count of minima and maxima;
-    // then their component count parts from the samples' own (an independent count) while
-    // the combinatorial surface's matches it, and the critical points are the wrong ones
-    // (seen once: 3 components for 1 on the corpus stairs, in the sheet-weight trial of
-    // docs/mls-surface.md).
-    const bool points_miscount = static_cast<std::size_t>(a.components) != a.sample_parts &&
-                                 t.counted == a.sample_parts && t.genus >= 0;
-    if (a.failures.empty() && points_miscount) {
-      std::ostringstream s;
-      s << "the critical points give " << a.components << " component(s), the samples form " << a.sample_parts
-        << " part(s)";
-      a.failures.push_back(s.str());
-    }
-    const bool disagree = t.genus != a.genus || static_cast<int>(t.counted) != a.components;
-    if (a.failures.empty() && disagree && (!own.empty() || pockets)) {
-      // A referee that fails its own checks referees nothing: critical points that pass
-      // every check and disagree with such a surface stay the analysis's, the surface's
-      // failures and the disagreement warnings. Measured on Debian's LetterBlock (100k
-      // points): at the acute wedges between the strokes of its "M" pocket the surface has
-      // 161 mm² far from every sample and 106 mm² of pockets, hence genus 4, while the
-      // critical points' genus 0 and their ζ(z) are right on all 100 layers. Where the two
-      // agree, the surface's failures stand: both can count the same false handles.
-      if (pockets) own.push_back(pocket_failure(a, pocket_limit));
-      own.push_back(disagreement(a, t));
-      for (const std::string& f : own) a.warnings.push_back("no referee: " + f);
-      own.clear();
-    } else {
-      if (a.failures.empty() && disagree) {
-        own.push_back(disagreement(a, t));
-      } else if (!a.failures.empty() && own.empty()) {
-        for (const std::string& f : a.failures) a.warnings.push_back("critical points: " + f);
-        a.failures.clear();
-        a.zeta_source = ZetaSource::CombinatorialSurface;
-        a.euler_characteristic = t.euler;
-        a.components = static_cast<int>(t.counted);
-        a.genus = t.genus;
-      }
-      // After the choice of ζ's source: pockets make the genus wrong, not the layers'
-      // loops, which are tested one by one (core/slicer.cpp, level_loops).
-      if (pockets) own.push_back(pocket_failure(a, pocket_limit));
-    }
-    a.failures.insert(a.failures.end(), own.begin(), own.end());
-  } else if (c) {
-    std::ostringstream s;
-    if (c->surface.status == CombinatorialStatus::TooLarge)
-      s << "the combinatorial surface needs more grid cells than allowed (cell " << c->surface.cell << " mm)";
-    else
-      s << "the combinatorial surface is not closed (" << c->topology.boundary_edges << " boundary edges)";
-    a.failures.push_back(s.str());
-  }
-  // Independent of both: the samples' own parts (docs/morse-analysis.md).
-  if (static_cast<std::size_t>(a.components) != a.sample_parts) {
-    std::ostringstream s;
-    s << (a.zeta_source == ZetaSource::CombinatorialSurface ? "the combinatorial surface" : "the Reeb graph")
-      << " has " << a.components
-      << " component(s) but the samples form " << a.sample_parts << " separate part(s) (neighbours within "
-      << kSamplePartsRadius << " h)";
-    a.failures.push_back(s.str());
-  }
+  if (c && c->surface.status == CombinatorialStatus::Ok && c->topology.boundary_edges == 0)
+    settle_against_surface(a, *c);
+  else if (c)
+    a.failures.push_back(unclosed_surface_failure(*c));
+  check_sample_parts(a);
 }
 
 namespace {
