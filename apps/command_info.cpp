@@ -50,8 +50,7 @@ ProbeReport probe_projection(const PreparedInput& in, std::size_t probes) {
 }
 
 const ProjectionStatus kStatuses[] = {ProjectionStatus::Converged, ProjectionStatus::NoNeighbours,
-                                      ProjectionStatus::NoNormal, ProjectionStatus::NotConverged,
-                                      ProjectionStatus::FalseSheet};
+                                      ProjectionStatus::NotConverged, ProjectionStatus::FalseSheet};
 
 const char* status_key(ProjectionStatus s) {
   switch (s) {
@@ -59,8 +58,6 @@ const char* status_key(ProjectionStatus s) {
       return "converged";
     case ProjectionStatus::NoNeighbours:
       return "no_neighbours";
-    case ProjectionStatus::NoNormal:
-      return "no_normal";
     case ProjectionStatus::NotConverged:
       return "not_converged";
     case ProjectionStatus::FalseSheet:

@@ -13,6 +13,21 @@
 
 namespace mlslice {
 
+// The quintic smoothstep S(t) = t³ (10 − 15 t + 6 t²) on [0, 1], with S' and S'' in t:
+// 0 → 1 with first and second derivatives 0 at both ends, so anything built from it stays
+// C². The kernel's taper and the blends of mls_evaluate.cpp use it.
+template <class T>
+struct QuinticStep {
+  T s, ds, d2s;
+};
+
+template <class T>
+QuinticStep<T> quintic_step(T t) {
+  const T t2 = t * t;
+  return {t2 * t * (T(10) - T(15) * t + T(6) * t2), T(30) * t2 * (T(1) - t) * (T(1) - t),
+          T(60) * t * (T(1) - t) * (T(1) - T(2) * t)};
+}
+
 template <class T>
 struct KernelValue {
   T theta{0};    // θ(s)
@@ -62,12 +77,11 @@ KernelValue<T> KernelConstants<T>::operator()(T s) const {
     k.d2theta = d2g;
     return k;
   }
-  // τ(t) = 1 - (6t^5 - 15t^4 + 10t^3), t = (s - s_start) / (s_end - s_start).
-  const T t = (s - s_start) * inv_w;
-  const T t2 = t * t;
-  const T tau = T(1) - t2 * t * (T(10) - T(15) * t + T(6) * t2);
-  const T dtau = -T(30) * t2 * (T(1) - t) * (T(1) - t) * inv_w;
-  const T d2tau = -T(60) * t * (T(1) - t) * (T(1) - T(2) * t) * inv_w * inv_w;
+  // τ = 1 − S(t), t = (s − s_start) / (s_end − s_start).
+  const QuinticStep<T> step = quintic_step((s - s_start) * inv_w);
+  const T tau = T(1) - step.s;
+  const T dtau = -step.ds * inv_w;
+  const T d2tau = -step.d2s * inv_w * inv_w;
   k.theta = gauss * tau;
   k.dtheta = dg * tau + gauss * dtau;
   k.d2theta = d2g * tau + T(2) * dg * dtau + gauss * d2tau;

@@ -11,8 +11,6 @@ const char* to_string(ProjectionStatus status) {
       return "converged";
     case ProjectionStatus::NoNeighbours:
       return "no sample within the cutoff radius";
-    case ProjectionStatus::NoNormal:
-      return "the weighted normals cancel";
     case ProjectionStatus::NotConverged:
       return "did not converge";
     case ProjectionStatus::FalseSheet:
@@ -20,14 +18,6 @@ const char* to_string(ProjectionStatus status) {
   }
   return "unknown";
 }
-
-namespace {
-
-ProjectionStatus from_eval(MlsStatus s) {
-  return s == MlsStatus::NoNeighbours ? ProjectionStatus::NoNeighbours : ProjectionStatus::NoNormal;
-}
-
-}  // namespace
 
 Projection project_to_surface(const MlsSurface& surface, const Eigen::Vector3d& start,
                               const ProjectionOptions& options) {
@@ -41,7 +31,7 @@ Projection project_to_surface(const MlsSurface& surface, const Eigen::Vector3d& 
   for (; it < options.max_iterations; ++it) {
     const MlsSample e = surface.evaluate(x, MlsOrder::Value);
     if (e.status != MlsStatus::Ok) {
-      out.status = from_eval(e.status);
+      out.status = ProjectionStatus::NoNeighbours;  // evaluate_mls's only failure
       out.point = x;
       out.iterations = it;
       return out;
@@ -58,7 +48,7 @@ Projection project_to_surface(const MlsSurface& surface, const Eigen::Vector3d& 
   for (; it < options.max_iterations; ++it) {
     const MlsSample e = surface.evaluate(x, MlsOrder::Gradient);
     if (e.status != MlsStatus::Ok) {
-      out.status = from_eval(e.status);
+      out.status = ProjectionStatus::NoNeighbours;  // evaluate_mls's only failure
       break;
     }
     const double gg = e.grad.squaredNorm();

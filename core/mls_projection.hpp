@@ -16,7 +16,7 @@
 
 namespace mlslice {
 
-enum class ProjectionStatus { Converged, NoNeighbours, NoNormal, NotConverged, FalseSheet };
+enum class ProjectionStatus { Converged, NoNeighbours, NotConverged, FalseSheet };
 
 const char* to_string(ProjectionStatus status);
 

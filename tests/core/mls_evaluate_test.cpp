@@ -143,7 +143,9 @@ namespace {
 // Two faces of a slab, z = 0 and z = −t, sampled at random (about 1 sample per s² with
 // s = h/2, the command line's density), each face's normal pointing away from the other
 // (a fin) or towards it (the gap between two parts).
-PointCloud sampled_slab(double t, double h, bool gap, std::uint64_t seed) {
+// Samples of face z = 0 within `hole` of the z axis through (0.1, −0.2) are left out (a
+// gap in the random sampling of one face).
+PointCloud sampled_slab(double t, double h, bool gap, std::uint64_t seed, double hole = 0.0) {
   const double s = 0.5 * h, half = 8.0 * h;
   const std::size_t per_face = static_cast<std::size_t>((2 * half / s) * (2 * half / s));
   Random rng(seed);
@@ -152,7 +154,9 @@ PointCloud sampled_slab(double t, double h, bool gap, std::uint64_t seed) {
     const double z = face == 0 ? 0.0 : -t;
     const double up = (face == 0) != gap ? 1.0 : -1.0;
     for (std::size_t i = 0; i < per_face; ++i) {
-      c.points.emplace_back(rng.uniform(-half, half), rng.uniform(-half, half), z);
+      const Eigen::Vector3d q(rng.uniform(-half, half), rng.uniform(-half, half), z);
+      if (face == 0 && std::hypot(q.x() - 0.1, q.y() + 0.2) < hole) continue;
+      c.points.push_back(q);
       c.normals.emplace_back(0.0, 0.0, up);
     }
   }
@@ -186,7 +190,8 @@ TEST_CASE("across a slab thinner than the kernel g has one zero on each face and
   // fin 0.5 h thick by 0.14 h a side (0.26 h measured on this random sampling, hence
   // 0.3 h), and the paper's g itself puts the faces of a wall or gap 1.2–1.5 h thick
   // 0.21 h out (f(d) < 0 beyond d = h: the far face pushes the zero away), plus 0.06 h
-  // for the sampling.
+  // for the sampling (the one-sided weights bring a wall's faces back to within 0.001 h,
+  // a gap's stay out).
   const double t = GENERATE(0.5, 0.8, 1.2, 2.5);
   const bool gap = GENERATE(false, true);
   CAPTURE(t, gap);
@@ -204,6 +209,22 @@ TEST_CASE("across a slab thinner than the kernel g has one zero on each face and
   CHECK((mid.g > 0) == gap);  // inside a fin, outside across a gap
 }
 
+TEST_CASE("beside a wall h to 2 h thick each face has its own zero with a hole in its sampling", "[mls][sheets]") {
+  // Without the one-sided weights the far face's "inside" pushes the near face's zero out
+  // (0.08–0.58 h here) or removes it (1 h thick, hole 1 h across); with them both faces'
+  // zeros lie within 0.001 h of the faces (measured), 0.02 h allowed for the sampling.
+  const double h = 1.0;
+  const MlsKernel k{h};
+  const double t = GENERATE(1.0, 1.5, 2.0);
+  const double hole = GENERATE(0.0, 1.0);
+  CAPTURE(t, hole);
+  const PointCloud c = sampled_slab(t, h, false, 17, hole);
+  const auto zeros = zeros_along_z(c, k, -t - 0.6 * h, 0.6 * h);
+  REQUIRE(zeros.size() == 2);
+  CHECK(std::abs(zeros[0] + t) <= 0.02 * h);
+  CHECK(std::abs(zeros[1]) <= 0.02 * h);
+}
+
 TEST_CASE("gradient and Hessian of g match central differences where the normals cancel",
           "[mls][derivatives][sheets]") {
   const double h = 1.0;
@@ -212,7 +233,7 @@ TEST_CASE("gradient and Hessian of g match central differences where the normals
   std::vector<std::uint32_t> nb(c.size());
   for (std::uint32_t i = 0; i < nb.size(); ++i) nb[i] = i;
   Random rng(31);
-  int blended = 0;
+  int blended = 0, one_sided = 0;
   for (int trial = 0; trial < 40; ++trial) {
     // Inside the slab (the blend) and up to 0.8 h off it (the false sheets' blend).
     const Vec3L x(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-1.4, 0.8));
@@ -220,10 +241,12 @@ TEST_CASE("gradient and Hessian of g match central differences where the normals
     REQUIRE(e.status == MlsStatus::Ok);
     const long double a = e.normal_sum / e.weight_sum;
     if (a < kAgreementFull) ++blended;
+    if (e.one_sided) ++one_sided;
     const DerivativeErrors here = relative_errors(e, x, nb, c, k);
     CAPTURE(static_cast<double>(a));
     CHECK(here.grad <= 1e-6);
     CHECK(here.hess <= 1e-6);
   }
-  CHECK(blended >= 10);  // the blend is at work at many of the points
+  CHECK(blended >= 10);    // the blend is at work at many of the points
+  CHECK(one_sided >= 10);  // and so are the one-sided weights
 }
