@@ -116,14 +116,11 @@ void drop_unsupported(SurfaceTopology& t, const CombinatorialSurface& surface, c
     const std::size_t stride = std::max<std::size_t>(1, t.components[c].vertices / kSupportProbes);
     if (v % stride == 0 && probes[c].size() < kSupportProbes) probes[c].push_back(v);
   }
-  std::vector<std::uint32_t> near;
   for (std::size_t c = 0; c < t.components.size(); ++c) {
     if (t.components[c].negligible) continue;
     std::size_t supported = 0;
-    for (std::uint32_t v : probes[c]) {
-      mls.index().radius_search(surface.vertices[v], kSupportRadius * mls.h(), near);
-      supported += !near.empty();
-    }
+    for (std::uint32_t v : probes[c])
+      supported += has_point_within(mls.index(), surface.vertices[v], kSupportRadius * mls.h());
     if (2 * supported < probes[c].size()) t.components[c].negligible = t.components[c].unsupported = true;
   }
   recount(t);
@@ -132,9 +129,7 @@ void drop_unsupported(SurfaceTopology& t, const CombinatorialSurface& surface, c
   std::vector<char> far(surface.vertices.size(), 0);
   parallel_for(surface.vertices.size(), threads, [&](std::size_t v) {
     if (t.components[t.vertex_component[v]].negligible) return;
-    thread_local std::vector<std::uint32_t> hits;
-    mls.index().radius_search(surface.vertices[v], kFarRadius * mls.h(), hits);
-    far[v] = hits.empty();
+    far[v] = !has_point_within(mls.index(), surface.vertices[v], kFarRadius * mls.h());
   });
   t.far_area = 0.0;
   for (const auto& tri : surface.triangles) {

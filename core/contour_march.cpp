@@ -133,10 +133,8 @@ double polyline_length(const std::vector<Eigen::Vector3d>& p) {
 constexpr double kJoinSupportRadius = 1.0;
 
 void trim_unsupported_ends(const MlsSurface& surface, Contour& c) {
-  std::vector<std::uint32_t> hits;
   const auto supported = [&](const Eigen::Vector3d& p) {
-    surface.index().radius_search(p, kJoinSupportRadius * surface.h(), hits);
-    return !hits.empty();
+    return has_point_within(surface.index(), p, kJoinSupportRadius * surface.h());
   };
   std::size_t last = c.points.size();
   while (last > 0 && !supported(c.points[last - 1])) --last;

@@ -32,12 +32,10 @@ std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::ui
   for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along);
   std::unique_ptr<UniformGridIndex> index;
   if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
-  std::vector<std::uint32_t> hits;
   std::size_t count = 0;
   for (const std::uint32_t i : slab) {
     if (!cloud.normals.empty() && std::abs(cloud.normals[i].dot(f.d)) >= kFaceParallel) continue;
-    if (index) index->radius_search(f.onto(cloud.points[i], zs), kCoverRadius * h, hits);
-    if (index && !hits.empty()) continue;
+    if (index && has_point_within(*index, f.onto(cloud.points[i], zs), kCoverRadius * h)) continue;
     if (count++ == 0) where = cloud.points[i];
   }
   return count;
@@ -51,16 +49,12 @@ std::size_t unsupported_contours(const PointCloud& cloud, const std::vector<std:
   for (const std::uint32_t i : slab) beside.push_back(f.onto(cloud.points[i], zs));
   std::unique_ptr<UniformGridIndex> index;
   if (!beside.empty()) index = std::make_unique<UniformGridIndex>(beside, kCoverRadius * h);
-  std::vector<std::uint32_t> hits;
   std::size_t count = 0;
   for (const Contour& c : contours) {
     if (c.points.empty()) continue;
     const std::vector<std::size_t> probes = spread_indices(c.points.size(), kBesideProbes);
     std::size_t supported = 0;
-    for (const std::size_t k : probes) {
-      if (index) index->radius_search(c.points[k], kCoverRadius * h, hits);
-      supported += index && !hits.empty();
-    }
+    for (const std::size_t k : probes) supported += index && has_point_within(*index, c.points[k], kCoverRadius * h);
     if (static_cast<double>(supported) >= kBesideFraction * static_cast<double>(probes.size())) continue;
     if (count++ == 0) where = c.points.front();
   }

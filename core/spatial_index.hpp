@@ -22,4 +22,11 @@ class SpatialIndex {
   virtual bool fixed_order() const { return false; }
 };
 
+// Whether some point of `index` lies within `radius` of `centre` (thread-safe).
+inline bool has_point_within(const SpatialIndex& index, const Eigen::Vector3d& centre, double radius) {
+  thread_local std::vector<std::uint32_t> hits;
+  index.radius_search(centre, radius, hits);
+  return !hits.empty();
+}
+
 }  // namespace mlslice
