@@ -354,7 +354,6 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
   // found so far are kept in a grid of 0.5 h cells for that test.
   std::vector<Eigen::Vector3d> marched;
   std::unique_ptr<UniformGridIndex> marched_index;
-  std::vector<std::uint32_t> hits;
   // Points at most a quarter h apart, so that the grid test sees every part of the contour.
   auto remember = [&](const Contour& c) { densify_contour(c, 0.25 * h, marched); };
   auto reindex = [&] { marched_index = std::make_unique<UniformGridIndex>(marched, 0.5 * h); };
@@ -364,16 +363,11 @@ std::vector<Contour> march_from_seeds(const MlsSurface& surface, const SlicePlan
   }
   if (!known.empty()) reindex();  // once for all of them
   for (const Eigen::Vector3d& seed : seeds) {
-    if (marched_index) {
-      marched_index->radius_search(seed, neck_limit(plane, seed, h, 0.5 * h), hits);
-      if (!hits.empty()) continue;  // the raw seed already lies on a known contour
-    }
+    // The raw seed already lies on a known contour.
+    if (marched_index && has_point_within(*marched_index, seed, neck_limit(plane, seed, h, 0.5 * h))) continue;
     const PlanePoint start = refine_on_plane(surface, plane, seed);
     if (start.status != PlanePointStatus::Ok) continue;
-    if (marched_index) {
-      marched_index->radius_search(start.x, neck_limit(plane, start.x, h, 0.5 * h), hits);
-      if (!hits.empty()) continue;
-    }
+    if (marched_index && has_point_within(*marched_index, start.x, neck_limit(plane, start.x, h, 0.5 * h))) continue;
     Contour c = march_contour(surface, plane, start.x, march);
     if (c.status == ContourStatus::Failed) continue;
     // A contour that does not close runs into another critical point on this plane, or

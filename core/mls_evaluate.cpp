@@ -132,12 +132,18 @@ NormalSums<T> normal_sums(const std::vector<Term>& terms, const Vec3<T>& x, bool
   return sums;
 }
 
+// Σ_k u_k M_k: the Hessian of u·m for a fixed u, given H(m_k) = M_k.
+template <class T>
+Mat3<T> contract(const Vec3<T>& u, const Mat3<T> (&hm)[3]) {
+  return u[0] * hm[0] + u[1] * hm[1] + u[2] * hm[2];
+}
+
 // Hessian of |m(x)|.
 template <class T>
 Mat3<T> hessian_of_norm(const Vec3<T>& m, const Mat3<T>& jm, const Mat3<T> (&hm)[3]) {
   const T mu = m.norm();
   const Vec3<T> grad_mu = jm.transpose() * (m / mu);
-  const Mat3<T> sum_m_hm = m[0] * hm[0] + m[1] * hm[1] + m[2] * hm[2];
+  const Mat3<T> sum_m_hm = contract<T>(m, hm);
   return (sum_m_hm + jm.transpose() * jm) / mu - grad_mu * grad_mu.transpose() / mu;
 }
 
@@ -149,7 +155,7 @@ Mat3<T> hessian_of_projection(const Vec3<T>& u, const Vec3<T>& m, const Mat3<T>&
   const Vec3<T> n = m / mu;
   const Vec3<T> grad_alpha = jm.transpose() * u;
   const Vec3<T> grad_mu = jm.transpose() * n;
-  const Mat3<T> h_alpha = u[0] * hm[0] + u[1] * hm[1] + u[2] * hm[2];
+  const Mat3<T> h_alpha = contract<T>(u, hm);
   const Mat3<T> h_mu = hessian_of_norm<T>(m, jm, hm);
   return h_alpha / mu - (grad_alpha * grad_mu.transpose() + grad_mu * grad_alpha.transpose()) / (mu * mu) +
          T(2) * alpha * grad_mu * grad_mu.transpose() / (mu * mu * mu) - alpha * h_mu / (mu * mu);
@@ -342,6 +348,21 @@ Jet<T> sigma_step(T sigma, T lo, T hi, const Vec3<T>& v, bool want_grad, bool wa
   return out;
 }
 
+// The two tests that lower a sample's weight, shared by needs_one_sided and
+// one_sided_weight: x lies over kBehindFull h behind the sample's tangent plane, and the
+// sample's normal opposes those of the samples x lies in front of, o = −v·m_f / W₀, by
+// more than kOpposedNone. Where either fails ψ = 1 with zero derivatives (the steps' flat
+// ends).
+template <class T>
+bool far_behind(T sigma, T h) {
+  return sigma < -T(kBehindFull) * h;
+}
+
+template <class T>
+bool opposed(const Vec3<T>& v, const Vec3<T>& front, T weight) {
+  return -v.dot(front) / weight > T(kOpposedNone);
+}
+
 // θ_i as a jet.
 template <class T>
 Jet<T> kernel_jet(const KernelTerm<T>& term, bool want_grad, bool want_hess) {
@@ -388,16 +409,21 @@ FrontSums<T> front_sums(const std::vector<KernelTerm<T>>& terms, const std::vect
 // paper's θ_i are used at the paper's cost.
 template <class T>
 bool needs_one_sided(const std::vector<KernelTerm<T>>& terms, T h) {
-  const T behind = -T(kBehindFull) * h;
-  if (std::none_of(terms.begin(), terms.end(), [&](const KernelTerm<T>& t) { return t.sigma < behind; })) return false;
+  if (std::none_of(terms.begin(), terms.end(), [&](const KernelTerm<T>& t) { return far_behind<T>(t.sigma, h); }))
+    return false;
   Vec3<T> front = Vec3<T>::Zero();
   T weight = 0;
   for (const KernelTerm<T>& term : terms) {
     weight += term.k.theta;
-    front += (term.k.theta * sigma_step<T>(term.sigma, -T(kFrontStart) * h, T(0), term.v, false, false).value) * term.v;
+    if (term.sigma >= T(0)) {
+      front += term.k.theta * term.v;  // φ = 1
+    } else if (term.sigma > -T(kFrontStart) * h) {
+      const T phi = sigma_step<T>(term.sigma, -T(kFrontStart) * h, T(0), term.v, false, false).value;
+      front += (term.k.theta * phi) * term.v;
+    }
   }
   return std::any_of(terms.begin(), terms.end(), [&](const KernelTerm<T>& t) {
-    return t.sigma < behind && -t.v.dot(front) / weight > T(kOpposedNone);
+    return far_behind<T>(t.sigma, h) && opposed<T>(t.v, front, weight);
   });
 }
 
@@ -405,15 +431,13 @@ bool needs_one_sided(const std::vector<KernelTerm<T>>& terms, T h) {
 template <class T>
 Jet<T> one_sided_weight(const KernelTerm<T>& term, const Jet<T>& theta, const FrontSums<T>& front, T h, bool want_grad,
                         bool want_hess) {
-  // The same two tests as needs_one_sided: past them ψ = 1 with zero derivatives.
-  if (!(term.sigma < -T(kBehindFull) * h)) return theta;
-  Jet<T> opposed;
-  opposed.value = -term.v.dot(front.m);
-  if (want_grad) opposed.grad = -(front.jm.transpose() * term.v);
-  if (want_hess) opposed.hess = -(term.v[0] * front.hm[0] + term.v[1] * front.hm[1] + term.v[2] * front.hm[2]);
+  if (!far_behind<T>(term.sigma, h) || !opposed<T>(term.v, front.m, front.weight.value)) return theta;
+  Jet<T> opposition;
+  opposition.value = -term.v.dot(front.m);
+  if (want_grad) opposition.grad = -(front.jm.transpose() * term.v);
+  if (want_hess) opposition.hess = -contract<T>(term.v, front.hm);
   const Want want{want_grad, want_hess};
-  const Jet<T> o = quotient<T>(opposed, front.weight, want);
-  if (!(o.value > T(kOpposedNone))) return theta;
+  const Jet<T> o = quotient<T>(opposition, front.weight, want);
   const Jet<T> b = sigma_step<T>(term.sigma, -T(kBehindNone) * h, -T(kBehindFull) * h, term.v, want_grad, want_hess);
   const Jet<T> chi = smoothstep<T>(o, kOpposedNone, kOpposedFull, want);
   return product<T>(theta, complement<T>(product<T>(complement<T>(b), chi, want)), want);

@@ -211,7 +211,7 @@ TEST_CASE("across a slab thinner than the kernel g has one zero on each face and
 
 TEST_CASE("beside a wall h to 2 h thick each face has its own zero with a hole in its sampling", "[mls][sheets]") {
   // Without the one-sided weights the far face's "inside" pushes the near face's zero out
-  // (0.08–0.58 h here) or removes it (1 h thick, hole 1 h across); with them both faces'
+  // (0.08–0.58 h here) or removes it (1 h thick, the hole 2 h across); with them both faces'
   // zeros lie within 0.001 h of the faces (measured), 0.02 h allowed for the sampling.
   const double h = 1.0;
   const MlsKernel k{h};
