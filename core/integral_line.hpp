@@ -23,7 +23,9 @@ struct IntegralLineOptions {
   double stop_height = 0.0;
 };
 
-enum class LineEnd { Flat, LeftSurface, TooLong, ReachedHeight };
+// Stalled: the projection back onto the surface undid every step for a while
+// (kStallSteps in integral_line.cpp).
+enum class LineEnd { Flat, LeftSurface, TooLong, ReachedHeight, Stalled };
 
 struct IntegralLine {
   LineEnd end = LineEnd::LeftSurface;
