@@ -45,6 +45,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/jet.hpp"
+
 namespace mlslice {
 
 const char* to_string(MlsStatus status) {
@@ -63,14 +65,6 @@ template <class T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <class T>
 using Mat3 = Eigen::Matrix<T, 3, 3>;
-
-// A function's value with the derivatives asked for.
-template <class T>
-struct Jet {
-  T value = 0;
-  Vec3<T> grad = Vec3<T>::Zero();
-  Mat3<T> hess = Mat3<T>::Zero();
-};
 
 // One neighbour with the paper's weight θ_i: r = x − q, v, σ = r·v and the kernel's
 // values, from which ∇θ_i and H(θ_i) follow (two scalars instead of a 3 × 3 matrix).
@@ -239,56 +233,6 @@ Jet<T> signed_distances(const std::vector<Term>& terms, const NormalSums<T>& sum
   if (want_grad) out.grad += T(2) * sums.m;
   if (want_hess) out.hess += T(2) * (sums.jm + sums.jm.transpose());
   return out;
-}
-
-// The derivatives a jet carries: the order asked of evaluate_mls.
-struct Want {
-  bool grad, hess;
-};
-
-// Jet arithmetic: p / q, p q, and S((p − lo)/(hi − lo)) with S the quintic smoothstep,
-// each with the derivatives wanted only.
-template <class T>
-Jet<T> quotient(const Jet<T>& p, const Jet<T>& q, Want want) {
-  Jet<T> out;
-  out.value = p.value / q.value;
-  if (want.grad) out.grad = (p.grad - out.value * q.grad) / q.value;
-  if (want.hess)
-    out.hess = (p.hess - out.grad * q.grad.transpose() - q.grad * out.grad.transpose() - out.value * q.hess) / q.value;
-  return out;
-}
-
-template <class T>
-Jet<T> product(const Jet<T>& p, const Jet<T>& q, Want want) {
-  Jet<T> out;
-  out.value = p.value * q.value;
-  if (want.grad) out.grad = p.value * q.grad + q.value * p.grad;
-  if (want.hess)
-    out.hess = p.value * q.hess + q.value * p.hess + p.grad * q.grad.transpose() + q.grad * p.grad.transpose();
-  return out;
-}
-
-template <class T>
-Jet<T> smoothstep(const Jet<T>& p, double lo, double hi, Want want) {
-  const T width = T(hi - lo);
-  const T t = std::clamp((p.value - T(lo)) / width, T(0), T(1));
-  const QuinticStep<T> step = quintic_step(t);
-  Jet<T> out;
-  out.value = step.s;
-  if (t == T(0) || t == T(1)) return out;  // flat: zero derivatives
-  const T ds = step.ds / width;
-  if (want.grad) out.grad = ds * p.grad;
-  if (want.hess) out.hess = (step.d2s / (width * width)) * p.grad * p.grad.transpose() + ds * p.hess;
-  return out;
-}
-
-// 1 − j.
-template <class T>
-Jet<T> complement(Jet<T> j) {
-  j.value = T(1) - j.value;
-  j.grad = -j.grad;
-  j.hess = -j.hess;
-  return j;
 }
 
 // Whether α may be below 1: a and u from sums at hand, so that the paper's g is returned
