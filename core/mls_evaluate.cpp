@@ -93,14 +93,28 @@ struct OneSidedTerm {
   void add_hess(Mat3<T>& acc, T s) const { acc.noalias() += s * w.hess; }
 };
 
-// The sums of pass 1: m (Eq. 3), W = Σ w_i, their derivatives, and the centroid.
+// m = Σ w_i v_i (Eq. 3) with J_m and H(m_k), for the weights w_i with ∇w_i and H(w_i);
+// the paper's normal sums and the one-sided weights' front sums both accumulate it.
 template <class T>
-struct NormalSums {
+struct WeightedNormals {
   Vec3<T> m = Vec3<T>::Zero();
-  Vec3<T> weighted_q = Vec3<T>::Zero();
   Mat3<T> jm = Mat3<T>::Zero();                                         // J_m = Σ v_i ∇w_iᵀ
   Mat3<T> hm[3] = {Mat3<T>::Zero(), Mat3<T>::Zero(), Mat3<T>::Zero()};  // H(m_k)
-  Jet<T> weight;                                                        // W, ∇W, H(W)
+
+  // One sample: gw is read only when want_grad, hw only when want_hess.
+  void add(const Vec3<T>& v, T w, const Vec3<T>& gw, const Mat3<T>& hw, bool want_grad, bool want_hess) {
+    m += w * v;
+    if (want_grad) jm.noalias() += v * gw.transpose();
+    if (want_hess)
+      for (int c = 0; c < 3; ++c) hm[c] += v[c] * hw;
+  }
+};
+
+// The sums of pass 1: m (Eq. 3), W = Σ w_i, their derivatives, and the centroid.
+template <class T>
+struct NormalSums : WeightedNormals<T> {
+  Vec3<T> weighted_q = Vec3<T>::Zero();
+  Jet<T> weight;  // W, ∇W, H(W)
 };
 
 template <class T, class Term>
@@ -108,20 +122,18 @@ NormalSums<T> normal_sums(const std::vector<Term>& terms, const Vec3<T>& x, bool
   NormalSums<T> sums;
   for (const Term& term : terms) {
     const T w = term.weight();
-    sums.m += w * term.v;
+    Vec3<T> gw;  // ∇w_i (want_grad)
+    Mat3<T> hw;  // H(w_i) (want_hess), once for the four sums
+    if (want_grad) gw = term.grad();
+    if (want_hess) {
+      hw.setZero();
+      term.add_hess(hw, T(1));
+    }
+    sums.add(term.v, w, gw, hw, want_grad, want_hess);
     sums.weighted_q += w * (x - term.r);
     sums.weight.value += w;
-    if (want_grad) {
-      const Vec3<T> gw = term.grad();
-      sums.jm.noalias() += term.v * gw.transpose();
-      sums.weight.grad += gw;
-    }
-    if (want_hess) {
-      Mat3<T> hw = Mat3<T>::Zero();  // H(w_i), once for the four sums
-      term.add_hess(hw, T(1));
-      for (int c = 0; c < 3; ++c) sums.hm[c] += term.v[c] * hw;
-      sums.weight.hess += hw;
-    }
+    if (want_grad) sums.weight.grad += gw;
+    if (want_hess) sums.weight.hess += hw;
   }
   return sums;
 }
@@ -319,11 +331,8 @@ Jet<T> kernel_jet(const KernelTerm<T>& term, bool want_grad, bool want_hess) {
 
 // The normals of the samples x lies in front of, m_f = Σ θ_j φ(σ_j) v_j, and W₀ = Σ θ_j.
 template <class T>
-struct FrontSums {
+struct FrontSums : WeightedNormals<T> {
   Jet<T> weight;
-  Vec3<T> m = Vec3<T>::Zero();
-  Mat3<T> jm = Mat3<T>::Zero();
-  Mat3<T> hm[3] = {Mat3<T>::Zero(), Mat3<T>::Zero(), Mat3<T>::Zero()};
 };
 
 // thetas[i]: θ_i of terms[i] as a jet.
@@ -340,10 +349,7 @@ FrontSums<T> front_sums(const std::vector<KernelTerm<T>>& terms, const std::vect
     const Jet<T> phi = sigma_step<T>(term.sigma, -T(kFrontStart) * h, T(0), term.v, want_grad, want_hess);
     if (phi.value == T(0)) continue;
     const Jet<T> w = term.sigma >= T(0) ? theta : product<T>(theta, phi, {want_grad, want_hess});  // φ = 1 at σ ≥ 0
-    out.m += w.value * term.v;
-    if (want_grad) out.jm.noalias() += term.v * w.grad.transpose();
-    if (want_hess)
-      for (int c = 0; c < 3; ++c) out.hm[c] += term.v[c] * w.hess;
+    out.add(term.v, w.value, w.grad, w.hess, want_grad, want_hess);
   }
   return out;
 }
