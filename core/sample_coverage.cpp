@@ -26,19 +26,27 @@ std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& 
   return unsupported_contours(cloud, slab_samples(cloud, f, zs, h), f, zs, h, contours, where);
 }
 
-std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
-                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
+                                                    const HeightFunction& f, double zs, double h,
+                                                    const std::vector<Contour>& contours) {
   std::vector<Eigen::Vector3d> along;  // contour points at most kCoverStep h apart
   for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along);
   std::unique_ptr<UniformGridIndex> index;
   if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
-  std::size_t count = 0;
+  std::vector<std::uint32_t> out;
   for (const std::uint32_t i : slab) {
     if (!cloud.normals.empty() && std::abs(cloud.normals[i].dot(f.d)) >= kFaceParallel) continue;
     if (index && has_point_within(*index, f.onto(cloud.points[i], zs), kCoverRadius * h)) continue;
-    if (count++ == 0) where = cloud.points[i];
+    out.push_back(i);
   }
-  return count;
+  return out;
+}
+
+std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  const std::vector<std::uint32_t> out = uncovered_sample_indices(cloud, slab, f, zs, h, contours);
+  if (!out.empty()) where = cloud.points[out.front()];
+  return out.size();
 }
 
 std::size_t unsupported_contours(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,

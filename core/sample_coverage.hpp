@@ -41,6 +41,12 @@ constexpr double kBesideFraction = 0.5;    // ... of which fewer than this fract
 std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
                               const std::vector<Contour>& contours, Eigen::Vector3d& where);
 
+// The same samples as indices into the cloud, in slab order (core/slicer.cpp marches
+// from them when the analysis failed its checks).
+std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
+                                                    const HeightFunction& f, double zs, double h,
+                                                    const std::vector<Contour>& contours);
+
 // The converse: contours with no slab sample within kCoverRadius h of kBesideFraction of
 // their probes, where the MLS surface reaches past a face (below a small flat face facing
 // down it rounds the face's edge and bulges under it: measured on OpenSCAD's candleStand

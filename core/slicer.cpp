@@ -390,6 +390,42 @@ void note_uncovered(const PointCloud& cloud, const std::vector<std::uint32_t>& s
   layer.warnings.push_back(w.str());
 }
 
+// With an analysis that failed its checks, ζ(z) proves nothing, and the seeds it gives
+// (where the Reeb arcs cross the plane) can miss a whole part of the surface, the layer
+// keeping fewer contours because ζ says so (measured on the corpus: Debian's example004
+// with a spurious maximum of Δ = -3 low on one side, ζ = 0 and nothing sliced on 84 of
+// its 100 layers). Where kMinUncovered samples or more lie farther than kCoverRadius h
+// from every contour (core/sample_coverage.hpp), the contours marched from them are added;
+// the layer is then Mismatch unless the count has become ζ (still not certified: a layer
+// of a failed analysis ends Unverified at best).
+// Not within kEventBand h of a critical height, where the slab holds the near-tangent
+// surface far from the contour (as for note_uncovered).
+void add_uncovered_contours(const MlsSurface& surface, const std::vector<CriticalPoint>& ents, const SlicePlane& plane,
+                            const MarchOptions& march, std::vector<Contour>& contours, Layer& layer) {
+  const double h = surface.h();
+  const HeightFunction& f = plane.f;
+  const double zs = plane.height;
+  for (const CriticalPoint& e : ents)
+    if (std::abs(e.height - zs) < kEventBand * h) return;
+  const PointCloud& cloud = surface.cloud();
+  const std::vector<std::uint32_t> lost =
+      uncovered_sample_indices(cloud, slab_samples(cloud, f, zs, h), f, zs, h, contours);
+  if (lost.size() < kMinUncovered) return;
+  std::vector<Eigen::Vector3d> seeds;
+  for (const std::uint32_t i : lost) seeds.push_back(cloud.points[i]);
+  int open = 0;
+  std::vector<Contour> more = march_from_seeds(surface, plane, seeds, march, open, contours);
+  const std::size_t added = more.size() - contours.size();
+  if (added == 0) return;
+  std::ostringstream w;
+  w << "z = " << layer.z << ": " << added << " contour(s) added, marched from " << lost.size()
+    << " sample(s) that no contour came near (the analysis failed its checks, so its seeds may miss a part)";
+  layer.warnings.push_back(w.str());
+  contours = std::move(more);
+  layer.open_pieces += open;
+  layer.status = static_cast<int>(contours.size()) == layer.zeta ? LayerStatus::Recovered : LayerStatus::Mismatch;
+}
+
 // Slices the plane at height zs (the layer's z, or a height moved off a critical one).
 // `on_plane`: the non-degenerate saddles the plane passes through (paper Figure 5).
 Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, const HeightFunction& f, double z,
@@ -601,6 +637,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     contours = std::move(again);
     layer.open_pieces = open;
   }
+  if (!comb && !analysis.failures.empty()) add_uncovered_contours(surface, ents, plane, march, contours, layer);
   Eigen::Vector3d u, v;
   f.frame(u, v);
   auto in_plane = [&](const std::vector<Contour>& cs) {

@@ -195,3 +195,35 @@ TEST_CASE("the trefoil tube of the paper's Figure 8: a slice through no critical
   CHECK(static_cast<int>(through.contours.size()) == through.zeta);
   CHECK(static_cast<int>(through.contours.size()) == test::exact_contours(ShapeKind::TrefoilTube, saddle->height - 0.3));
 }
+
+TEST_CASE("an analysis that failed its checks and lost a part: the samples no contour came near are marched",
+          "[slice]") {
+  // A sphere's analysis with its entities and arcs taken away by hand, as a failed analysis
+  // can lose a whole part (Debian's example004 in the corpus: ζ = 0 on 84 of its 100
+  // layers): ζ(0) = 0 and the Reeb graph gives no seed.
+  auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  REQUIRE(a.zeta_source == ZetaSource::CriticalPoints);
+  a.entities.entities.clear();
+  a.reeb.arcs.clear();
+  SliceOptions o;
+  o.march.chord_tol = 0.02;
+  SECTION("failed: the equator is marched from the samples, and the layer certifies nothing") {
+    a.failures.push_back("made by hand");
+    const Layer l = slice_layer(*s.surface, a, HeightFunction{}, 0.0, o);
+    CAPTURE(l.warnings);
+    REQUIRE(l.contours.size() == 1);
+    CHECK(l.zeta == 0);
+    CHECK(l.status == LayerStatus::Mismatch);
+    for (const auto& p : l.contours[0].points) CHECK(std::abs(p.norm() - 10.0) < 0.02 + 0.1 * s.h);
+    bool named = false;
+    for (const auto& w : l.warnings) named |= w.find("1 contour(s) added, marched from") != std::string::npos;
+    CHECK(named);
+  }
+  SECTION("passed: ζ(z) is trusted, and the lost part is reported, not marched") {
+    const Layer l = slice_layer(*s.surface, a, HeightFunction{}, 0.0, o);
+    CHECK(l.contours.empty());
+    CHECK(l.status == LayerStatus::Uncovered);
+  }
+}
