@@ -19,6 +19,22 @@ constexpr double kStallProgress = 0.1;
 constexpr int kStallSteps = 50;
 }  // namespace
 
+std::string to_string(LineEnd end) {
+  switch (end) {
+    case LineEnd::Flat:
+      return "levelled out";
+    case LineEnd::LeftSurface:
+      return "left the surface";
+    case LineEnd::TooLong:
+      return "ran its whole length or step budget";
+    case LineEnd::ReachedHeight:
+      return "reached its height";
+    case LineEnd::Stalled:
+      return "stalled (the projection undid its steps)";
+  }
+  return "ended";
+}
+
 Eigen::Vector3d restricted_gradient(const Eigen::Vector3d& d, const Eigen::Vector3d& grad_g) {
   return grad_g.cross(d.cross(grad_g)) / grad_g.squaredNorm();  // Eq. (11)
 }

@@ -7,6 +7,7 @@
 // instead of ∇f_M itself. The curve is the same; the step control is then uniform along
 // it, and the end, where |∇f_M| vanishes at a maximum or minimum, is reached in a finite
 // number of steps instead of asymptotically.
+#include <string>
 #include <vector>
 
 #include "core/height_function.hpp"
@@ -26,6 +27,8 @@ struct IntegralLineOptions {
 // Stalled: the projection back onto the surface undid every step for a while
 // (kStallSteps in integral_line.cpp).
 enum class LineEnd { Flat, LeftSurface, TooLong, ReachedHeight, Stalled };
+// How a line ended, in words for a report ("levelled out", "stalled", ...).
+std::string to_string(LineEnd end);
 
 struct IntegralLine {
   LineEnd end = LineEnd::LeftSurface;

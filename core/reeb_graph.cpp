@@ -91,6 +91,17 @@ std::size_t crossing(const std::vector<Eigen::Vector3d>& poly, const HeightFunct
   return std::string::npos;
 }
 
+// The failure of a line from `from` that reached no entity: where it ended, and how.
+std::string unreached(const CriticalPoint& from, const IntegralLine& line, bool ascending) {
+  std::ostringstream w;
+  w << (ascending ? "ascending" : "descending") << " line from entity " << from.id << " (" << to_string(from.type)
+    << " at z = " << from.height << ") reached no " << (ascending ? "maximum" : "minimum");
+  if (line.points.empty()) return w.str() + ": it did not start";
+  const Eigen::Vector3d& p = line.points.back();
+  w << ": it " << to_string(line.end) << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return w.str();
+}
+
 }  // namespace
 
 MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunction& f,
@@ -137,10 +148,7 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
     const IntegralLine& line = lines[i];
     const int to = line.points.empty() ? -1 : attach(entities, extents, line.points.back(), s.ascending, s.from, h);
     if (to < 0) {
-      std::ostringstream w;
-      w << (s.ascending ? "ascending" : "descending") << " line from entity " << s.from << " reached no "
-        << (s.ascending ? "maximum" : "minimum");
-      msc.failures.push_back(w.str());
+      msc.failures.push_back(unreached(entities[static_cast<std::size_t>(s.from)], line, s.ascending));
       continue;
     }
     GraphArc arc;
@@ -166,7 +174,7 @@ MorseSmaleComplex build_morse_smale(const MlsSurface& surface, const HeightFunct
     ++msc.lines_traced;
     const int to = line.points.empty() ? -1 : attach(entities, extents, line.points.back(), true, e.id, h);
     if (to < 0) {
-      msc.failures.push_back("ascending line from minimum " + std::to_string(e.id) + " reached no maximum");
+      msc.failures.push_back(unreached(e, line, true));
       continue;
     }
     std::vector<Eigen::Vector3d> poly = line.points;

@@ -2,6 +2,8 @@
 // shape's, the Reeb graph has Table 2's degrees, and ζ(z) equals the exact number of
 // contours of the analytic slice at many heights.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "core/morse_analysis.hpp"
@@ -60,4 +62,26 @@ TEST_CASE("the double torus of the paper's Figure 4", "[reeb]") {
   std::map<std::pair<int, int>, int> arcs;
   for (const GraphArc& arc : a.reeb.arcs) ++arcs[{arc.upper, arc.lower}];
   CHECK(arcs == std::map<std::pair<int, int>, int>{{{5, 4}, 1}, {{4, 3}, 2}, {{3, 2}, 1}, {{2, 1}, 2}, {{1, 0}, 1}});
+}
+
+TEST_CASE("a line that reaches no entity is named with where and how it ended", "[reeb]") {
+  // The sphere's minimum without its maximum: the ascending line from the minimum runs to
+  // the top, levels out there, and finds nothing to end at.
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.entities.entities.size() == 2);
+  std::vector<CriticalPoint> only_min = {a.entities.entities.front()};
+  REQUIRE(only_min[0].type == CriticalType::Min);
+  const MorseSmaleComplex msc = build_morse_smale(*s.surface, HeightFunction{}, only_min);
+  REQUIRE(msc.failures.size() == 1);
+  const std::string& w = msc.failures[0];
+  CAPTURE(w);
+  CHECK(w.rfind("ascending line from entity 0 (min at z = -", 0) == 0);
+  const std::string ended = ") reached no maximum: it levelled out at (";
+  const std::size_t at = w.find(ended);
+  REQUIRE(at != std::string::npos);
+  double x = 0, y = 0, z = 0;
+  REQUIRE(std::sscanf(w.c_str() + at + ended.size(), "%lf, %lf, %lf)", &x, &y, &z) == 3);
+  CHECK(z == Approx(10.0).margin(s.h));  // the sphere's top (radius 10)
+  CHECK(std::hypot(x, y) < 2.0 * s.h);
 }
