@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/point_in_polygon.hpp"
 #include "core/spread_indices.hpp"
 #include "core/uniform_grid_index.hpp"
 
@@ -26,27 +27,85 @@ std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& 
   return unsupported_contours(cloud, slab_samples(cloud, f, zs, h), f, zs, h, contours, where);
 }
 
+namespace {
+
+// The contours' points at most kCoverStep h apart, in a grid that answers "is a contour
+// within r" for r up to kCoverRadius h; and the contours in the plane's frame (u, v) for
+// the even-odd test, made on first use.
+class ContourReach {
+ public:
+  ContourReach(const HeightFunction& f, double h, const std::vector<Contour>& contours)
+      : f_(f), contours_(contours) {
+    for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along_);
+    if (!along_.empty()) index_ = std::make_unique<UniformGridIndex>(along_, kCoverRadius * h);
+  }
+  bool within(const Eigen::Vector3d& q, double radius) const { return index_ && has_point_within(*index_, q, radius); }
+  bool inside(const Eigen::Vector3d& q) {
+    if (polygons_.empty()) {
+      f_.frame(u_, v_);
+      for (const Contour& c : contours_) {
+        polygons_.emplace_back();
+        for (const Eigen::Vector3d& p : c.points) polygons_.back().emplace_back(p.dot(u_), p.dot(v_));
+      }
+    }
+    bool in = false;
+    for (const auto& poly : polygons_) in ^= point_in_polygon(poly, Eigen::Vector2d(q.dot(u_), q.dot(v_)));
+    return in;
+  }
+
+ private:
+  const HeightFunction& f_;
+  const std::vector<Contour>& contours_;
+  std::vector<Eigen::Vector3d> along_;
+  std::unique_ptr<UniformGridIndex> index_;
+  std::vector<std::vector<Eigen::Vector2d>> polygons_;
+  Eigen::Vector3d u_, v_;
+};
+
+// A slab sample the coverage tests look at: on a face more than about 45° from parallel
+// to the plane.
+bool steep(const PointCloud& cloud, std::uint32_t i, const HeightFunction& f) {
+  return cloud.normals.empty() || std::abs(cloud.normals[i].dot(f.d)) < kFaceParallel;
+}
+
+}  // namespace
+
 std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
                                                     const HeightFunction& f, double zs, double h,
                                                     const std::vector<Contour>& contours) {
-  std::vector<Eigen::Vector3d> along;  // contour points at most kCoverStep h apart
-  for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along);
-  std::unique_ptr<UniformGridIndex> index;
-  if (!along.empty()) index = std::make_unique<UniformGridIndex>(along, kCoverRadius * h);
+  const ContourReach reach(f, h, contours);
   std::vector<std::uint32_t> out;
+  for (const std::uint32_t i : slab)
+    if (steep(cloud, i, f) && !reach.within(f.onto(cloud.points[i], zs), kCoverRadius * h)) out.push_back(i);
+  return out;
+}
+
+CoverageCheck check_coverage(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                             double zs, double h, const std::vector<Contour>& contours) {
+  ContourReach reach(f, h, contours);
+  CoverageCheck out;
   for (const std::uint32_t i : slab) {
-    if (!cloud.normals.empty() && std::abs(cloud.normals[i].dot(f.d)) >= kFaceParallel) continue;
-    if (index && has_point_within(*index, f.onto(cloud.points[i], zs), kCoverRadius * h)) continue;
-    out.push_back(i);
+    if (!steep(cloud, i, f)) continue;
+    const Eigen::Vector3d q = f.onto(cloud.points[i], zs);
+    if (reach.within(q, kBuriedRadius * h)) continue;
+    if (!reach.within(q, kCoverRadius * h) && out.uncovered++ == 0) out.uncovered_at = cloud.points[i];
+    if (!contours.empty() && reach.inside(q) && out.buried++ == 0) out.buried_at = cloud.points[i];
   }
   return out;
 }
 
 std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
-  const std::vector<std::uint32_t> out = uncovered_sample_indices(cloud, slab, f, zs, h, contours);
-  if (!out.empty()) where = cloud.points[out.front()];
-  return out.size();
+  const CoverageCheck c = check_coverage(cloud, slab, f, zs, h, contours);
+  if (c.uncovered > 0) where = c.uncovered_at;
+  return c.uncovered;
+}
+
+std::size_t buried_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                           double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  const CoverageCheck c = check_coverage(cloud, slab, f, zs, h, contours);
+  if (c.buried > 0) where = c.buried_at;
+  return c.buried;
 }
 
 std::size_t unsupported_contours(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,

@@ -27,6 +27,16 @@ constexpr double kFaceParallel = kSeedFaceParallel;  // core/contour_march.hpp
 // under a tread cuts the MLS surface's rounding of the nosing, more than 1.5 h from the
 // riser's samples.)
 constexpr double kCoverRadius = 3.0;
+// A steep sample this far inside the contours (in h) is buried. The MLS surface rounds a
+// concave corner within about 0.4 h of it, and noise of 0.2 % of the part moves samples by
+// 0.2 h at the corpus's h; a hole the surface closes leaves its walls' samples at its
+// radius from every contour. Measured on the corpus at 100k points (the 20 parts, clean
+// and 0.2 % noise; docs/real-parts.md): at 1.5 h the boss plate's layer certified `ok`
+// with a hole 2.7 mm across closed (1 contour for 2, its wall's samples 1.9-2.3 h from
+// the outline), and (offline, on the layers of the runs before it) 3 correct `ok` layers
+// at 0.2 % noise and 1 clean; at 1 h, 4 and 2.
+constexpr double kBuriedRadius = 1.5;
+static_assert(kBuriedRadius <= kCoverRadius, "a sample within the buried radius is covered (check_coverage)");
 constexpr double kCoverStep = 0.25;        // contours densified to this many h for the test
 constexpr std::size_t kMinUncovered = 3;   // uncovered samples that make a layer Uncovered
 constexpr std::size_t kBesideProbes = 16;  // points of a contour asked for samples beside it (all if fewer)
@@ -46,6 +56,23 @@ std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, 
 std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
                                                     const HeightFunction& f, double zs, double h,
                                                     const std::vector<Contour>& contours);
+
+// Samples the contours bury: slab samples on faces more than about 45° from parallel to
+// the plane (as above) that lie inside the material the contours enclose (an odd number of
+// them around the sample, on the plane) farther than kBuriedRadius h from every contour,
+// where the MLS surface closed a hole or filled a pocket narrower than its kernel; those
+// samples are nearer the other walls than kCoverRadius h, so uncovered_samples does not
+// see them. Returns how many, and one of them in `where`.
+std::size_t buried_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                           double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
+
+// Both counts in one pass over the slab (the slicer's use), with a sample of each.
+struct CoverageCheck {
+  std::size_t uncovered = 0, buried = 0;
+  Eigen::Vector3d uncovered_at = Eigen::Vector3d::Zero(), buried_at = Eigen::Vector3d::Zero();
+};
+CoverageCheck check_coverage(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                             double zs, double h, const std::vector<Contour>& contours);
 
 // The converse: contours with no slab sample within kCoverRadius h of kBesideFraction of
 // their probes, where the MLS surface reaches past a face (below a small flat face facing

@@ -154,7 +154,7 @@ bool past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface
 // none of them within kFaceInset h (a part ending between them). A shorter loop with
 // none is left out: the rounding's wobble on the face; a small part ending between the
 // planes would leave its samples far from every contour and the layer `uncovered`
-// (note_uncovered). Measured in docs/real-parts.md ("The outline h past a flat face").
+// (note_coverage). Measured in docs/real-parts.md ("The outline h past a flat face").
 // The rounding insets this plane's loops from the outline h past the face by up to about
 // h, and a little more at the face itself.
 constexpr double kFaceInset = 2.0;
@@ -375,19 +375,53 @@ void note_unsupported(const PointCloud& cloud, const std::vector<std::uint32_t>&
   layer.warnings.push_back(w.str());
 }
 
-// A layer (but a Mismatch) whose contours leave kMinUncovered samples or more out is
-// Uncovered (core/sample_coverage.hpp, uncovered_samples).
-void note_uncovered(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
-                    double h, const std::vector<Contour>& contours, Layer& layer) {
-  Eigen::Vector3d where = Eigen::Vector3d::Zero();
-  const std::size_t lost = uncovered_samples(cloud, slab, f, zs, h, contours, where);
-  if (lost < kMinUncovered || layer.status == LayerStatus::Mismatch) return;
-  layer.status = LayerStatus::Uncovered;
+// A layer (but a Mismatch) whose contours leave kMinUncovered samples or more out, or bury
+// as many, is Uncovered (core/sample_coverage.hpp, uncovered_samples and buried_samples).
+void note_coverage(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                   double zs, double h, const std::vector<Contour>& contours, Layer& layer) {
+  if (layer.status == LayerStatus::Mismatch) return;
+  const CoverageCheck c = check_coverage(cloud, slab, f, zs, h, contours);
   std::ostringstream w;
-  w << "z = " << layer.z << ": " << lost << " sample(s) near the plane lie farther than " << kCoverRadius * h
-    << " mm from every contour, one at (" << where.x() << ", " << where.y() << ", " << where.z()
-    << "): the MLS surface lost a feature there (thinner than its h = " << h << " mm?)";
+  if (c.uncovered >= kMinUncovered) {
+    w << "z = " << layer.z << ": " << c.uncovered << " sample(s) near the plane lie farther than " << kCoverRadius * h
+      << " mm from every contour, one at (" << c.uncovered_at.x() << ", " << c.uncovered_at.y() << ", "
+      << c.uncovered_at.z() << "): the MLS surface lost a feature there (thinner than its h = " << h << " mm?)";
+  } else if (c.buried >= kMinUncovered) {
+    w << "z = " << layer.z << ": " << c.buried << " sample(s) near the plane lie inside the contours, farther than "
+      << kBuriedRadius * h << " mm from every one, one at (" << c.buried_at.x() << ", " << c.buried_at.y() << ", "
+      << c.buried_at.z() << "): the MLS surface closed a hole or filled a pocket there (narrower than its kernel?)";
+  } else {
+    return;
+  }
+  layer.status = LayerStatus::Uncovered;
   layer.warnings.push_back(w.str());
+}
+
+// With critical points for ζ, a layer whose count agrees (Ok) closer to a non-degenerate
+// minimum or maximum than kEventWanders times the wander of the MLS zero set through the
+// noise (MorseAnalysis::noise_wander, when over kMinEventWander) is NearEvent, as
+// note_near_event makes it next to the combinatorial surface's events: the extremum's
+// height is the MLS surface's to Newton's precision, and the noise moves it from the
+// part's by about the wander; just outside it the plane cuts nothing of the MLS surface
+// where the part may have a small loop, and just inside the converse (measured on the
+// corpus at 0.2 % noise: Debian's example006 certified `ok` with 4 contours for 5, 0.02 h
+// under the minimum where its fifth began, the wander 0.031 h). Saddles are left out:
+// the analytic tests hold the count right 0.002 h from them (tests/core/
+// saddle_contours_test.cpp), and no corpus layer was wrong next to one.
+void note_near_extremum(const std::vector<CriticalPoint>& ents, double wander, double zs, double h, Layer& layer) {
+  if (layer.status != LayerStatus::Ok || !(wander > kMinEventWander)) return;
+  const double band = kEventWanders * wander * h;
+  for (const CriticalPoint& e : ents) {
+    if (e.degenerate || (e.type != CriticalType::Min && e.type != CriticalType::Max)) continue;
+    if (!(std::abs(e.height - zs) < band)) continue;
+    layer.status = LayerStatus::NearEvent;
+    std::ostringstream w;
+    w << "z = " << layer.z << ": the " << to_string(e.type) << " at z = " << e.height << " lies within " << band
+      << " mm (" << kEventWanders << " times the noise's wander of the surface): the count is the MLS surface's, "
+      << "and the part's own may change on the other side of this plane";
+    layer.warnings.push_back(w.str());
+    return;
+  }
 }
 
 // With an analysis that failed its checks, ζ(z) proves nothing, and the seeds it gives
@@ -399,7 +433,7 @@ void note_uncovered(const PointCloud& cloud, const std::vector<std::uint32_t>& s
 // the layer is then Mismatch unless the count has become ζ (still not certified: a layer
 // of a failed analysis ends Unverified at best).
 // Not within kEventBand h of a critical height, where the slab holds the near-tangent
-// surface far from the contour (as for note_uncovered).
+// surface far from the contour (as for note_coverage).
 void add_uncovered_contours(const MlsSurface& surface, const std::vector<CriticalPoint>& ents, const SlicePlane& plane,
                             const MarchOptions& march, std::vector<Contour>& contours, Layer& layer) {
   const double h = surface.h();
@@ -415,14 +449,14 @@ void add_uncovered_contours(const MlsSurface& surface, const std::vector<Critica
   for (const std::uint32_t i : lost) seeds.push_back(cloud.points[i]);
   int open = 0;
   std::vector<Contour> more = march_from_seeds(surface, plane, seeds, march, open, contours);
+  layer.open_pieces += open;
+  if (more.size() <= contours.size()) return;
   const std::size_t added = more.size() - contours.size();
-  if (added == 0) return;
   std::ostringstream w;
   w << "z = " << layer.z << ": " << added << " contour(s) added, marched from " << lost.size()
     << " sample(s) that no contour came near (the analysis failed its checks, so its seeds may miss a part)";
   layer.warnings.push_back(w.str());
   contours = std::move(more);
-  layer.open_pieces += open;
   layer.status = static_cast<int>(contours.size()) == layer.zeta ? LayerStatus::Recovered : LayerStatus::Mismatch;
 }
 
@@ -715,6 +749,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     layer.status = LayerStatus::Unverified;
   if (comb && (layer.status == LayerStatus::Ok || layer.status == LayerStatus::Mismatch))
     note_near_event(*comb, surface, zs, layer);
+  if (!comb) note_near_extremum(ents, analysis.noise_wander, zs, h, layer);
   // Next to one of the surface's own critical heights the slab of the coverage test holds
   // the near-tangent surface about it, far along the plane from the contour (measured:
   // 30 samples 3 h off the contour 2e-3 h under a trefoil saddle); there it is not run.
@@ -726,7 +761,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
                                               ? slab_samples(surface.cloud(), f, zs, h)
                                               : std::vector<std::uint32_t>{};
   note_unsupported(surface.cloud(), slab, f, zs, h, contours, layer);
-  if (!near_critical) note_uncovered(surface.cloud(), slab, f, zs, h, contours, layer);
+  if (!near_critical) note_coverage(surface.cloud(), slab, f, zs, h, contours, layer);
   return layer;
 }
 

@@ -31,16 +31,26 @@ struct SliceContour {
 // counts there (core/slicer.cpp, note_near_event): there the
 // count is the MLS surface's, and the scanned part's event may lie on the other side of
 // the plane, closer than the sampling resolves (measured on the corpus: the stairs'
-// duct closing, the perforated plate's hole rims next to its faces); also when a layer
+// duct closing, the perforated plate's hole rims next to its faces); with critical points
+// for ζ, when a layer whose count agrees lies within kEventWanders wanders of the noise
+// of a minimum or maximum (core/slicer.cpp, note_near_extremum); also when a layer
 // whose count agrees has a contour with no sample beside it at its height
 // (core/sample_coverage.hpp, unsupported_contours: the MLS surface reaches past a face).
-// Uncovered: samples near the plane lie far from every contour (core/sample_coverage.hpp,
-// uncovered_samples): the MLS surface lost the feature they sample, whatever the count.
+// Uncovered: samples near the plane lie far from every contour, or deep inside them
+// (core/sample_coverage.hpp, uncovered_samples and buried_samples): the MLS surface lost
+// the feature they sample or closed a hole, whatever the count.
 enum class LayerStatus { Ok, Recovered, Mismatch, Unverified, NearEvent, Uncovered };
 
 // Half the height band about a plane in which a change of the contour count makes the
 // layer NearEvent, relative to h.
 constexpr double kEventBand = 0.25;
+// With critical points for ζ, the band about an extremum's height, in wanders of the MLS
+// zero set through the noise (σ / √k for k samples within h: core/morse_analysis.hpp):
+// three of them, as for three standard deviations; only above kMinEventWander (h), the
+// noise estimate's own floor on clean curved samples being 0.0009 h (the sampled sphere)
+// and a scan with 0.2 % noise 0.03 h (the corpus).
+constexpr double kEventWanders = 3.0;
+constexpr double kMinEventWander = 0.01;
 std::string to_string(LayerStatus status);
 
 struct Layer {

@@ -69,3 +69,37 @@ TEST_CASE("a contour with no sample at its height is unsupported: off the part, 
   less.points.insert(less.points.end(), farther.points.begin(), farther.points.end());
   CHECK(unsupported_contours(s.cloud, f, 0.0, s.h, {less}, where) == 1);
 }
+
+TEST_CASE("a hole the contours close buries its wall's samples and the hole's own contour uncovers them", "[coverage]") {
+  // The box with a hole (30 x 24 x 12 mm, a vertical hole of radius 6 through its middle),
+  // sliced at mid-height: its wall's samples lie 6 mm (many h) inside the outline, nearer
+  // it than the kernel's reach of 3 h only where the outline is near.
+  const auto s = test::sampled_surface(ShapeKind::BoxWithHole, 20000);
+  const HeightFunction f;
+  Contour outline;
+  outline.status = ContourStatus::Closed;
+  const double hx = 15.0, hy = 12.0;
+  const int per_side = 200;
+  for (const auto& [a, b] : {std::pair{Eigen::Vector2d(-hx, -hy), Eigen::Vector2d(hx, -hy)},
+                             std::pair{Eigen::Vector2d(hx, -hy), Eigen::Vector2d(hx, hy)},
+                             std::pair{Eigen::Vector2d(hx, hy), Eigen::Vector2d(-hx, hy)},
+                             std::pair{Eigen::Vector2d(-hx, hy), Eigen::Vector2d(-hx, -hy)}})
+    for (int k = 0; k < per_side; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / per_side);
+      outline.points.emplace_back(p.x(), p.y(), 0.0);
+    }
+  const std::vector<std::uint32_t> slab = slab_samples(s.cloud, f, 0.0, s.h);
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  const std::size_t buried = buried_samples(s.cloud, slab, f, 0.0, s.h, {outline}, where);
+  CHECK(buried >= kMinUncovered);
+  CHECK(where.head<2>().norm() == Approx(6.0).margin(1e-6));  // a sample of the hole's wall
+  // With the hole's own contour nothing is buried, and nothing is left out.
+  const std::vector<Contour> both{outline, circle(Eigen::Vector3d::Zero(), 6.0)};
+  CHECK(buried_samples(s.cloud, slab, f, 0.0, s.h, both, where) == 0);
+  CHECK(uncovered_samples(s.cloud, slab, f, 0.0, s.h, both, where) == 0);
+  // Outside the outline (the box's own walls, when the outline is drawn smaller than the
+  // part) a sample is left out, not buried.
+  Contour inner = outline;
+  for (Eigen::Vector3d& p : inner.points) p.head<2>() *= 0.5;
+  CHECK(buried_samples(s.cloud, slab, f, 0.0, s.h, {inner, circle(Eigen::Vector3d::Zero(), 6.0)}, where) == 0);
+}

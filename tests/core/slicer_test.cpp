@@ -227,3 +227,34 @@ TEST_CASE("an analysis that failed its checks and lost a part: the samples no co
     CHECK(l.status == LayerStatus::Uncovered);
   }
 }
+
+TEST_CASE("with noise a layer within three wanders of an extremum is near_event and farther off ok", "[slice]") {
+  // On a noisy sphere the maximum's height is the MLS surface's to Newton's precision, and
+  // the noise moves the surface by about its wander: a plane just below it has the MLS
+  // surface's small loop, which the scanned part may not have there.
+  const BoundingBox b = make_shape(ShapeKind::Sphere)->bounds();
+  const auto s = test::noisy_sampled_surface(ShapeKind::Sphere, 20000, 0.01 * (b.max - b.min).maxCoeff());
+  const MorseAnalysis a = analyse_morse(*s.surface, MorseOptions{});
+  REQUIRE(a.failures.empty());
+  REQUIRE(a.entities.entities.size() == 2);
+  const CriticalPoint& top = a.entities.entities.back();
+  REQUIRE(top.type == CriticalType::Max);
+  REQUIRE(a.zeta_source == ZetaSource::CriticalPoints);  // not the combinatorial surface's events
+  REQUIRE(a.noise_wander > kMinEventWander);
+  const double band = kEventWanders * a.noise_wander * s.h;
+  CAPTURE(a.noise_wander, band);
+  SliceOptions o;
+  o.march.chord_tol = 0.01;
+  const Layer near = slice_layer(*s.surface, a, HeightFunction{}, top.height - 0.5 * band, o);
+  CAPTURE(near.warnings);
+  CHECK(near.contours.size() == 1);
+  CHECK(near.status == LayerStatus::NearEvent);
+  const Layer off = slice_layer(*s.surface, a, HeightFunction{}, top.height - 2.0 * band, o);
+  CAPTURE(off.warnings);
+  CHECK(off.contours.size() == 1);
+  CHECK(off.status == LayerStatus::Ok);
+  // Clean, the noise estimate's floor is under kMinEventWander: no band at all.
+  const auto clean = test::sampled_surface(ShapeKind::Sphere, 20000);
+  const MorseAnalysis ca = analyse_morse(*clean.surface, MorseOptions{});
+  CHECK(ca.noise_wander < kMinEventWander);
+}
