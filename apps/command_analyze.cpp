@@ -209,8 +209,9 @@ int run_analyze(const Args& args) {
                      "Finds the critical points of the height function on the MLS surface (Lagrange system,\n"
                      "bordered Hessian), its degenerate regions, the Morse-Smale complex and the enhanced\n"
                      "Reeb graph, and checks them (Euler identity, node degrees, contour counts). Where\n"
-                     "they fail (flat faces, creases, facets), genus, components and the contour counts\n"
-                     "come from a combinatorial surface of the same MLS function, exact by construction.\n"
+                     "they fail (flat faces, creases, facets, knife edges), genus, components and the\n"
+                     "contour counts come from a combinatorial surface of the sampled part (each grid\n"
+                     "corner's side from the samples' winding number), exact by construction.\n"
                      "Exit status 3 if a check fails.",
                      options, positional, vm))
     return 0;

@@ -34,6 +34,7 @@ add_library(mlslice_core
   stray_samples.cpp
   uniform_grid_index.cpp
   validate_cloud.cpp
+  winding_number.cpp
   zero_set_orientation.cpp
 )
 target_include_directories(mlslice_core PUBLIC ${PROJECT_SOURCE_DIR})

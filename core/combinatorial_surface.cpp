@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/parallel_for.hpp"
+#include "core/winding_number.hpp"
 
 namespace mlslice {
 
@@ -45,6 +47,13 @@ constexpr double kAgreementFloor = 0.5;
 // centroid-plane distance: a smaller one puts vertices onto the corner itself and leaves
 // zero-area triangles (measured: closed slivers of area 1e-4 mm² on the noisy double torus).
 constexpr double kValueFloor = 0.01;
+// The value (relative to h) of a corner whose side is the winding number's against the
+// MLS rule's sign: as small as kValueFloor allows, so the vertices on its edges lie next to
+// it and the surface leaves the MLS zero set only as far as the corner requires. With the
+// MLS rule's own magnitude there (the distance to a centroid plane that no longer bounds
+// the part: past a rounded sharp edge, 0.3 h and more) the vertices along sharp edges
+// zigzagged and planes near them crossed spurious loops (docs/morse-analysis.md, step 2).
+constexpr double kSideOnlyValue = kValueFloor;
 // The grid origin is moved off the bounding box by these fractions of a cell, so that the
 // axis-aligned flat faces CAD parts have at their bounding box never lie on a grid plane.
 constexpr double kOriginShift[3] = {0.38196601, 0.29289322, 0.20710678};
@@ -93,8 +102,9 @@ double nearest_planes_side(const PointCloud& cloud, std::vector<std::uint32_t>& 
   return side / static_cast<double>(k);
 }
 
-// The MLS function at a corner, as a signed value (negative inside); see the header.
-double corner_value(const MlsSurface& surface, const Eigen::Vector3d& x) {
+// The signed value at a corner (negative inside): the MLS rule's, on the winding number's
+// side when one is given; see the header.
+double corner_value(const MlsSurface& surface, const Eigen::Vector3d& x, const WindingNumber* winding) {
   thread_local std::vector<std::uint32_t> near;
   surface.neighbours(x, near);
   const PointCloud& cloud = surface.cloud();
@@ -120,6 +130,8 @@ double corner_value(const MlsSurface& surface, const Eigen::Vector3d& x) {
   } else {
     value = nearest_planes_side(cloud, near, x);
   }
+  if (winding != nullptr && (winding->at(x) > 0.5) != (value < 0.0))
+    value = std::copysign(kSideOnlyValue * h, value < 0.0 ? 1.0 : -1.0);  // the winding number's side
   return value == 0.0 ? h : value;  // exactly zero counts as outside
 }
 
@@ -200,8 +212,8 @@ std::vector<Key> seed_cubes(const PointCloud& cloud, const Grid& grid) {
 }
 
 // Evaluates the corners of `cubes` not yet in `corners`.
-void evaluate_new_corners(const MlsSurface& surface, const Grid& grid, const std::vector<Key>& cubes,
-                          Corners& corners, unsigned threads) {
+void evaluate_new_corners(const MlsSurface& surface, const Grid& grid, const std::vector<Key>& cubes, Corners& corners,
+                          const WindingNumber* winding, unsigned threads) {
   const std::size_t first = corners.index.size();
   for (Key cube : cubes)
     for (int c = 0; c < 8; ++c) corners.index.insert(corner_of(cube, c));
@@ -210,7 +222,7 @@ void evaluate_new_corners(const MlsSurface& surface, const Grid& grid, const std
     const auto k = static_cast<std::uint32_t>(first + i);
     const Eigen::Vector3d x = grid.at(corners.index.key(k));
     const bool beyond = (x.array() < grid.box_min.array()).any() || (x.array() > grid.box_max.array()).any();
-    corners.values[k] = beyond ? surface.h() : corner_value(surface, x);
+    corners.values[k] = beyond ? surface.h() : corner_value(surface, x, winding);
   });
 }
 
@@ -345,6 +357,12 @@ CombinatorialSurface build_combinatorial_surface(const MlsSurface& surface, cons
   // The band: cubes about the samples, grown until every face the zero set crosses has
   // both its cubes (then the triangles close up into a surface without boundary). Each
   // round looks only at the cubes the last one added.
+  std::unique_ptr<WindingNumber> winding;
+  if (options.side == CornerSide::WindingNumber && cloud.has_normals()) {
+    winding =
+        std::make_unique<WindingNumber>(cloud, sample_areas(cloud, surface.index(), surface.h(), options.threads));
+    out.side = CornerSide::WindingNumber;
+  }
   std::vector<Key> cubes = seed_cubes(cloud, grid);
   KeyIndex band;
   for (Key c : cubes) band.insert(c);
@@ -355,7 +373,7 @@ CombinatorialSurface build_combinatorial_surface(const MlsSurface& surface, cons
       out.status = CombinatorialStatus::TooLarge;
       return out;
     }
-    evaluate_new_corners(surface, grid, frontier, corners, options.threads);
+    evaluate_new_corners(surface, grid, frontier, corners, winding.get(), options.threads);
     std::vector<Key> next;
     for (Key k : missing_neighbours(frontier, band, corners, options.threads))
       if (band.insert(k).second) next.push_back(k);

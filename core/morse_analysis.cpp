@@ -112,7 +112,11 @@ std::string pocket_failure(const MorseAnalysis& a, double limit) {
   std::ostringstream s;
   s << "the combinatorial surface has " << a.pocket_area << " mm² that is no part of the MLS surface (pockets "
     << "of g inside walls thinner than the kernel, more than " << limit << " mm²), around (" << a.pocket_at.x() << ", "
-    << a.pocket_at.y() << ", " << a.pocket_at.z() << "): its genus counts their handles";
+    << a.pocket_at.y() << ", " << a.pocket_at.z() << ")"
+    << (a.combinatorial && a.combinatorial->surface.side == CornerSide::WindingNumber
+            ? ": the MLS surface lost walls or fins there, and where they are thinner than the grid's cell the "
+              "surface's genus counts the holes the grid leaves in them"
+            : ": its genus counts their handles");
   return s.str();
 }
 
@@ -171,10 +175,17 @@ void settle_against_surface(MorseAnalysis& a, const CombinatorialAnalysis& c) {
     for (const std::string& f : own) a.warnings.push_back("no referee: " + f);
     return;
   }
-  if (points_hold && disagree)
-    own.push_back(disagreement(a, t));
-  else if (!points_hold && own.empty())
+  const bool surface_parts = t.counted == a.sample_parts;
+  if (points_hold && disagree && surface_parts && c.surface.side == CornerSide::WindingNumber) {
+    // A winding-number surface that holds its own checks, with as many components as the
+    // samples form parts, wins (docs/morse-analysis.md, "Which one the analysis uses").
+    a.failures.push_back(disagreement(a, t));  // becomes a "critical points:" warning
     take_surface_topology(a, t);
+  } else if (points_hold && disagree) {
+    own.push_back(disagreement(a, t));
+  } else if (!points_hold && own.empty()) {
+    take_surface_topology(a, t);
+  }
   // After the choice of ζ's source: pockets make the genus wrong, not the layers' loops,
   // which are tested one by one (core/slicer.cpp, level_loops).
   if (pockets) own.push_back(pocket_failure(a, pocket_limit));
@@ -204,7 +215,8 @@ void check_sample_parts(MorseAnalysis& a) {
 
 // Genus, components, the source of ζ and the final verdict. When the critical points pass
 // every check they stay the analysis's, and the combinatorial surface, where its own
-// checks hold, must agree with them. When they fail and the combinatorial surface is
+// checks hold, must agree with them (a winding-number surface that disagrees and has the
+// samples' parts wins instead: settle_against_surface). When they fail and the combinatorial surface is
 // closed, its topology is the analysis's (exact by construction: docs/morse-analysis.md)
 // and the critical-point failures become warnings: on flat faces, creases and facets the
 // smooth system has no isolated solutions and they fail on parts whose topology is right

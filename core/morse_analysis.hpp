@@ -36,7 +36,8 @@ struct MorseOptions {
 
 // Where a layer's ζ(z) comes from. The critical points when every one of the paper's
 // checks holds on them: then their heights are Newton-exact and ζ is right up to a plane
-// through a saddle (paper Figure 5), as the analytic tests measure. Otherwise the
+// through a saddle (paper Figure 5), as the analytic tests measure. Otherwise (or where a
+// winding-number combinatorial surface that holds its checks disagrees with them) the
 // combinatorial surface, whose count is right by construction away from critical heights
 // (within about a grid cell of one it may be off by the event: docs/morse-analysis.md).
 enum class ZetaSource { CriticalPoints, CombinatorialSurface };

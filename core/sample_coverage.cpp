@@ -17,6 +17,13 @@ std::vector<std::uint32_t> slab_samples(const PointCloud& cloud, const HeightFun
   return slab;
 }
 
+bool samples_straddle(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                      double zs) {
+  std::size_t below = 0, above = 0;
+  for (std::uint32_t i : slab) (f(cloud.points[i]) < zs ? below : above) += 1;
+  return below >= kMinUncovered && above >= kMinUncovered;
+}
+
 std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
                               const std::vector<Contour>& contours, Eigen::Vector3d& where) {
   return uncovered_samples(cloud, slab_samples(cloud, f, zs, h), f, zs, h, contours, where);

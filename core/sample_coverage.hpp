@@ -89,6 +89,16 @@ std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& 
 // The slab's samples (indices into the cloud), for a caller that runs both tests on one
 // plane: each test's form with `slab` skips its own pass over the whole cloud.
 std::vector<std::uint32_t> slab_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h);
+
+// Whether `slab` (slab_samples) holds kMinUncovered or more samples on each side of the
+// plane zs, whatever their faces' slopes: the samples say the part crosses the plane. For
+// a layer with no contour, the MLS surface and ζ have then both lost what the plane cuts
+// (measured on the corpus, 100k points: the first and last layers of Debian's example013,
+// 0.4 mm inside its tips, 8 and 13 samples below and above, certified `ok` with 0
+// contours for the mesh's 2; every corpus layer with no contour, clean, had 1 or more in
+// the mesh and samples on both sides).
+bool samples_straddle(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                      double zs);
 std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
 std::size_t unsupported_contours(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,

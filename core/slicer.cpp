@@ -61,16 +61,20 @@ const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
   return c;
 }
 
-// The level-set loops at zs on the combinatorial surface's components that count, less
-// those that are no part of the MLS surface (energy maxima along n: pockets inside walls
-// thinner than the kernel, core/zero_set_orientation.hpp).
-// `pockets` (if given) collects the loops left out for that.
+// The level-set loops at zs on the combinatorial surface's components that count. On a
+// surface whose sides came from the MLS rule, less those that are no part of the MLS
+// surface (energy maxima along n: pockets of g inside walls thinner than the kernel,
+// core/zero_set_orientation.hpp), which `pockets` (if given) collects. A surface whose
+// sides came from the winding number does not follow g's pockets: where g has no energy
+// minimum on it, g lost a part of the part (a fin thinner than the kernel), and the loop
+// counts (docs/slicing.md, step 2).
 std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs,
                                    std::vector<Eigen::Vector3d>* pockets = nullptr) {
   std::vector<LevelLoop> loops = c.levels->loops(zs);
   loops.erase(std::remove_if(loops.begin(), loops.end(),
                              [&](const LevelLoop& l) {
                                if (c.topology.components[l.component].negligible) return true;
+                               if (c.surface.side == CornerSide::WindingNumber) return false;
                                if (is_surface_loop(surface, l.points)) return false;
                                if (pockets) pockets->push_back(l.points.front());
                                return true;
@@ -394,6 +398,19 @@ void note_coverage(const PointCloud& cloud, const std::vector<std::uint32_t>& sl
     return;
   }
   layer.status = LayerStatus::Uncovered;
+  layer.warnings.push_back(w.str());
+}
+
+// A layer certified with no contour whose slab has samples on both sides of the plane is
+// Uncovered (core/sample_coverage.hpp, samples_straddle).
+void note_no_contours(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                      double zs, Layer& layer) {
+  if (!layer.contours.empty() || (layer.status != LayerStatus::Ok && layer.status != LayerStatus::Unverified)) return;
+  if (!samples_straddle(cloud, slab, f, zs)) return;
+  layer.status = LayerStatus::Uncovered;
+  std::ostringstream w;
+  w << "z = " << layer.z << ": no contour, but samples near the plane lie on both sides of it: the MLS surface lost "
+    << "what the plane cuts there (thinner than its kernel?)";
   layer.warnings.push_back(w.str());
 }
 
@@ -762,6 +779,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
                                               : std::vector<std::uint32_t>{};
   note_unsupported(surface.cloud(), slab, f, zs, h, contours, layer);
   if (!near_critical) note_coverage(surface.cloud(), slab, f, zs, h, contours, layer);
+  if (!near_critical) note_no_contours(surface.cloud(), slab, f, zs, layer);
   return layer;
 }
 

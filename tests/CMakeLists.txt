@@ -37,6 +37,7 @@ add_executable(mlslice_core_tests
   core/surface_fit_test.cpp
   core/uniform_grid_index_test.cpp
   core/validate_cloud_test.cpp
+  core/winding_number_test.cpp
   core/zero_set_orientation_test.cpp
 )
 target_link_libraries(mlslice_core_tests PRIVATE mlslice_core mlslice_test_main)

@@ -113,8 +113,8 @@ TEST_CASE("real parts at 20k points: a low-poly knob gets its genus and componen
           "[cli][corpus]") {
   // The smooth critical-point system fails on its facets; the combinatorial surface gives
   // the mesh's topology (docs/morse-analysis.md). (The stairs, the other flat-faced part
-  // here, are right at 100k points but come out genus 2 at 20k with every check holding:
-  // docs/real-parts.md, still to mend.)
+  // here, came out genus 2 at 20k with every check holding until the surface took its
+  // sides from the winding number; now 1, the mesh's: "an analysis whose checks hold" below.)
   const std::string part = "lowpoly";
   TempDir d;
   const Prepared p = prepare(d, part);
@@ -161,6 +161,33 @@ TEST_CASE("real parts at 20k points: a cube less a sphere, its faces meeting the
   const auto r = run_mlslice({"info", p.cloud, "--threads", "2"});
   REQUIRE(r.status == 0);
   CHECK(r.out.find("boundary    closed (0 samples") != std::string::npos);
+}
+
+TEST_CASE("real parts at 20k points: an analysis whose checks hold has the mesh's genus and components",
+          "[cli][corpus]") {
+  // The combinatorial surface takes each grid corner's side from the samples' winding
+  // number (docs/morse-analysis.md, step 2). Measured at this commit: the analysis holds
+  // with the mesh's topology on all four parts below; on the cube less a sphere (Debian's
+  // example004, its faces meeting the cavity in acute edges) it had failed 19 checks at
+  // 100k points, genus 3 and 2 components for 5 and 1, with the MLS function's sign.
+  // The heat sink's fins, thinner than the grid's cell at this density, come out
+  // perforated; its analysis must then fail (the MLS surface misses them: the pocket
+  // check), never hold with a wrong genus.
+  const std::string part = GENERATE(as<std::string>{}, "chamfers", "stairs", "lowpoly", "example004", "fins");
+  CAPTURE(part);
+  TempDir d;
+  const Prepared p = prepare(d, part);
+  const auto a = run_mlslice({"analyze", p.cloud, "--json", d.file("a.json"), "--threads", "2"});
+  CAPTURE(a.err);
+  const std::string json = slurp(d.file("a.json"));
+  const bool holds = json.find("\"checks_failed\": []") != std::string::npos;
+  CHECK(holds == (a.status == 0));
+  if (part != "fins") CHECK(holds);
+  if (!holds) return;
+  // The first "genus" and "components" of the analysis are its own (the combinatorial
+  // surface's object comes after them).
+  CHECK(json_number(json, "genus") == json_number(p.truth, "genus"));
+  CHECK(json_number(json, "components") == json_number(p.truth, "components"));
 }
 
 TEST_CASE(

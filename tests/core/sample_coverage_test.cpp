@@ -103,3 +103,18 @@ TEST_CASE("a hole the contours close buries its wall's samples and the hole's ow
   for (Eigen::Vector3d& p : inner.points) p.head<2>() *= 0.5;
   CHECK(buried_samples(s.cloud, slab, f, 0.0, s.h, {inner, circle(Eigen::Vector3d::Zero(), 6.0)}, where) == 0);
 }
+
+TEST_CASE("samples straddle a plane through the part, not one past its top or bottom", "[coverage]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);  // r = 10
+  const HeightFunction f;
+  CHECK(samples_straddle(s.cloud, slab_samples(s.cloud, f, 0.0, s.h), f, 0.0));
+  // 0.8 mm under the top the cap is 50 mm² (about 800 samples), many within the slab above.
+  CHECK(samples_straddle(s.cloud, slab_samples(s.cloud, f, 9.2, s.h), f, 9.2));
+  // Past the top and the bottom by 0.1 h the slab holds samples on one side only.
+  for (const double z : {10.0 + 0.1 * s.h, -10.0 - 0.1 * s.h}) {
+    CAPTURE(z);
+    const std::vector<std::uint32_t> slab = slab_samples(s.cloud, f, z, s.h);
+    CHECK(slab.size() >= kMinUncovered);
+    CHECK_FALSE(samples_straddle(s.cloud, slab, f, z));
+  }
+}
