@@ -167,7 +167,7 @@ TEST_CASE("real parts at 20k points: an analysis whose checks hold has the mesh'
           "[cli][corpus]") {
   // The combinatorial surface takes each grid corner's side from the samples' winding
   // number (docs/morse-analysis.md, step 2). Measured at this commit: the analysis holds
-  // with the mesh's topology on all four parts below; on the cube less a sphere (Debian's
+  // with the mesh's topology on the first four parts below; on the cube less a sphere (Debian's
   // example004, its faces meeting the cavity in acute edges) it had failed 19 checks at
   // 100k points, genus 3 and 2 components for 5 and 1, with the MLS function's sign.
   // The heat sink's fins, thinner than the grid's cell at this density, come out
