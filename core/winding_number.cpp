@@ -21,9 +21,9 @@ constexpr double kSameFaceCosine = 0.5;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFourPi = 4.0 * kPi;
 
-double dipole_term(const Eigen::Vector3d& d, const Eigen::Vector3d& weighted_normal, double eps2 = 0.0) {
+double dipole_term(const Eigen::Vector3d& d, const Eigen::Vector3d& weighted_normal, double eps2) {
   const double r2 = d.squaredNorm() + eps2;
-  if (r2 == 0.0) return 0.0;  // the sample itself: its own patch subtends no net angle
+  if (r2 == 0.0) return 0.0;  // the sample itself, unmollified: its own patch subtends no net angle
   return d.dot(weighted_normal) / (kFourPi * r2 * std::sqrt(r2));
 }
 
