@@ -12,6 +12,7 @@ add_library(mlslice_core
   critical_points.cpp
   height_function.cpp
   integral_line.cpp
+  loop_fragments.cpp
   loop_recovery.cpp
   mls_evaluate.cpp
   mls_surface.cpp

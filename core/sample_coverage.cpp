@@ -75,26 +75,66 @@ bool steep(const PointCloud& cloud, std::uint32_t i, const HeightFunction& f) {
   return cloud.normals.empty() || std::abs(cloud.normals[i].dot(f.d)) < kFaceParallel;
 }
 
+// The slab's samples on faces nearly parallel to the plane, on it, with their heights, to
+// ask whether such a face lies between a steep sample and the plane within kFaceEndReach h
+// along it: the face that ends the steep sample's face (a stair's tread over its riser, a
+// hole's ceiling over its wall) before the plane, which then does not cut it.
+class FaceBetween {
+ public:
+  FaceBetween(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
+              double h)
+      : f_(f), zs_(zs), reach_(kFaceEndReach * h) {
+    std::vector<Eigen::Vector3d> flat;
+    for (const std::uint32_t i : slab)
+      if (!steep(cloud, i, f)) {
+        flat.push_back(f.onto(cloud.points[i], zs));
+        heights_.push_back(f(cloud.points[i]));
+      }
+    if (!flat.empty()) index_ = std::make_unique<UniformGridIndex>(flat, reach_);
+  }
+  // `p` a steep sample, `on_plane` its point on the plane.
+  bool ends_before_plane(const Eigen::Vector3d& p, const Eigen::Vector3d& on_plane) const {
+    if (!index_) return false;
+    thread_local std::vector<std::uint32_t> hits;
+    index_->radius_search(on_plane, reach_, hits);
+    const double t = f_(p);
+    for (const std::uint32_t j : hits)
+      if ((heights_[j] - t) * (heights_[j] - zs_) <= 0.0) return true;
+    return false;
+  }
+
+ private:
+  const HeightFunction& f_;
+  double zs_, reach_;
+  std::vector<double> heights_;
+  std::unique_ptr<UniformGridIndex> index_;
+};
+
 }  // namespace
 
 std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
                                                     const HeightFunction& f, double zs, double h,
                                                     const std::vector<Contour>& contours) {
   const ContourReach reach(f, h, contours);
+  const FaceBetween face(cloud, slab, f, zs, h);
   std::vector<std::uint32_t> out;
-  for (const std::uint32_t i : slab)
-    if (steep(cloud, i, f) && !reach.within(f.onto(cloud.points[i], zs), kCoverRadius * h)) out.push_back(i);
+  for (const std::uint32_t i : slab) {
+    if (!steep(cloud, i, f)) continue;
+    const Eigen::Vector3d q = f.onto(cloud.points[i], zs);
+    if (!reach.within(q, kCoverRadius * h) && !face.ends_before_plane(cloud.points[i], q)) out.push_back(i);
+  }
   return out;
 }
 
 CoverageCheck check_coverage(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                              double zs, double h, const std::vector<Contour>& contours) {
   ContourReach reach(f, h, contours);
+  const FaceBetween face(cloud, slab, f, zs, h);
   CoverageCheck out;
   for (const std::uint32_t i : slab) {
     if (!steep(cloud, i, f)) continue;
     const Eigen::Vector3d q = f.onto(cloud.points[i], zs);
-    if (reach.within(q, kBuriedRadius * h)) continue;
+    if (reach.within(q, kBuriedRadius * h) || face.ends_before_plane(cloud.points[i], q)) continue;
     if (!reach.within(q, kCoverRadius * h) && out.uncovered++ == 0) out.uncovered_at = cloud.points[i];
     if (!contours.empty() && reach.inside(q) && out.buried++ == 0) out.buried_at = cloud.points[i];
   }

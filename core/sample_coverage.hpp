@@ -37,6 +37,13 @@ constexpr double kCoverRadius = 3.0;
 // at 0.2 % noise and 1 clean; at 1 h, 4 and 2.
 constexpr double kBuriedRadius = 1.5;
 static_assert(kBuriedRadius <= kCoverRadius, "a sample within the buried radius is covered (check_coverage)");
+// A steep slab sample counts for either test only where no slab sample on a face nearly
+// parallel to the plane lies between its height and the plane within this many h along
+// it: such a face ends the sample's face before the plane (a stair's tread over its riser,
+// a hole's ceiling over its wall), the plane does not cut it, and its samples stand for
+// nothing lost there. The face's samples start within a spacing or two of the edge it
+// makes; 2 h keeps a face elsewhere on the part from excusing a lost feature's samples.
+constexpr double kFaceEndReach = 2.0;
 constexpr double kCoverStep = 0.25;        // contours densified to this many h for the test
 constexpr std::size_t kMinUncovered = 3;   // uncovered samples that make a layer Uncovered
 constexpr std::size_t kBesideProbes = 16;  // points of a contour asked for samples beside it (all if fewer)
@@ -44,10 +51,10 @@ constexpr double kBesideFraction = 0.5;    // ... of which fewer than this fract
 
 // Samples the contours leave out: slab samples on faces more than about 45° from parallel
 // to the plane (|n·d| < kFaceParallel, as for recovery seeds; a face nearly parallel to it
-// can lie in the slab far from where it is cut) farther than kCoverRadius h (along the
-// plane) from every contour, where the MLS surface lost the feature they sample (a fin
-// thinner than the kernel, a cone's tip, a thin wall's cross-section). Returns how many,
-// and one of them in `where`.
+// can lie in the slab far from where it is cut), whose face does not end before the plane
+// (kFaceEndReach), farther than kCoverRadius h (along the plane) from every contour, where
+// the MLS surface lost the feature they sample (a fin thinner than the kernel, a cone's
+// tip, a thin wall's cross-section). Returns how many, and one of them in `where`.
 std::size_t uncovered_samples(const PointCloud& cloud, const HeightFunction& f, double zs, double h,
                               const std::vector<Contour>& contours, Eigen::Vector3d& where);
 
@@ -58,11 +65,12 @@ std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, con
                                                     const std::vector<Contour>& contours);
 
 // Samples the contours bury: slab samples on faces more than about 45° from parallel to
-// the plane (as above) that lie inside the material the contours enclose (an odd number of
-// them around the sample, on the plane) farther than kBuriedRadius h from every contour,
-// where the MLS surface closed a hole or filled a pocket narrower than its kernel; those
-// samples are nearer the other walls than kCoverRadius h, so uncovered_samples does not
-// see them. Returns how many, and one of them in `where`.
+// the plane, whose face does not end before it (as above), that lie inside the material
+// the contours enclose (an odd number of them around the sample, on the plane) farther
+// than kBuriedRadius h from every contour, where the MLS surface closed a hole or filled a
+// pocket narrower than its kernel; those samples are nearer the other walls than
+// kCoverRadius h, so uncovered_samples does not see them. Returns how many, and one of
+// them in `where`.
 std::size_t buried_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                            double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
 

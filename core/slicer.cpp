@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/bias_correction.hpp"
+#include "core/loop_fragments.hpp"
 #include "core/loop_recovery.hpp"
 #include "core/parallel_for.hpp"
 #include "core/point_in_polygon.hpp"
@@ -67,7 +68,7 @@ const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
 // core/zero_set_orientation.hpp), which `pockets` (if given) collects. A surface whose
 // sides came from the winding number does not follow g's pockets: where g has no energy
 // minimum on it, g lost a part of the part (a fin thinner than the kernel), and the loop
-// counts (docs/slicing.md, step 2).
+// counts (docs/slicing.md, step 2). Less the fragments (core/loop_fragments.hpp).
 std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurface& surface, double zs,
                                    std::vector<Eigen::Vector3d>* pockets = nullptr) {
   std::vector<LevelLoop> loops = c.levels->loops(zs);
@@ -80,6 +81,7 @@ std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurf
                                return true;
                              }),
               loops.end());
+  drop_fragments(loops, surface.h(), c.surface.cell);
   return loops;
 }
 
@@ -496,7 +498,8 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   for (std::size_t i = 0; i < ents.size(); ++i)
     if (on[i] ? ents[i].type == CriticalType::BottomSaddle : ents[i].height < zs) layer.zeta += ents[i].delta_contours;
   // With the combinatorial surface, ζ(z) is its number of level-set loops at zs, one per
-  // arc of its Reeb graph crossing zs, right by construction (docs/morse-analysis.md).
+  // arc of its Reeb graph crossing zs (docs/morse-analysis.md), less the fragments of
+  // longer loops (core/loop_fragments.hpp).
   const CombinatorialAnalysis* comb = certifying_surface(analysis);
   std::vector<LevelLoop> loops;
   std::vector<Eigen::Vector3d> pockets;
@@ -535,9 +538,16 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     plane.stop_radius = sc.stop_radius;
   }
   // Seeds: a point of each combinatorial loop, or where each Reeb arc crosses the plane
-  // (its polyline runs downward).
+  // (its polyline runs downward). With ζ from the critical points, the combinatorial
+  // surface's loops (where it was built, whether or not it holds its checks) seed as well,
+  // so that the count compared with ζ is not found only from seeds ζ placed: an arc's
+  // polyline can miss the plane's contour (a flat face's rim, a short arc). What they find
+  // is marched on g = 0 like any contour; one that ζ does not count makes the layer fail
+  // its certificate, which is what the certificate is for.
   std::vector<Eigen::Vector3d> seeds;
   for (const LevelLoop& l : loops) seeds.push_back(l.points.front());
+  if (!comb && analysis.combinatorial)
+    for (const LevelLoop& l : level_loops(*analysis.combinatorial, surface, zs)) seeds.push_back(l.points.front());
   const std::vector<GraphArc> no_arcs;
   for (const GraphArc& arc : comb ? no_arcs : analysis.reeb.arcs) {
     const double top = ents[static_cast<std::size_t>(arc.upper)].height;
@@ -633,7 +643,15 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     std::vector<Contour> with_regions = again;
     std::vector<std::string> notes;
     use_region_boundaries(with_regions, notes, false);
-    if (static_cast<int>(again.size()) == layer.zeta) {
+    if (static_cast<int>(again.size()) == layer.zeta && analysis.failures.empty()) {
+      // ζ from critical points that pass every check, and as many contours marched on the
+      // MLS surface: the certificate holds whichever seeds found them. (Not so on the
+      // combinatorial surface's route, whose ζ comes from the same grid as its seeds: there
+      // seeds all along the loops that reach ζ leave the layer Recovered; docs/slicing.md,
+      // step 4, has the layer that decided it.)
+      layer.status = LayerStatus::Ok;
+      w.str("");
+    } else if (static_cast<int>(again.size()) == layer.zeta) {
       layer.status = LayerStatus::Recovered;
       w << "; recovered with seeds from the samples";
     } else if (!notes.empty() && static_cast<int>(with_regions.size()) == layer.zeta) {
@@ -684,7 +702,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
         w << "; " << again.size() << " with seeds from every sample near the plane";
       }
     }
-    layer.warnings.push_back(w.str());
+    if (!w.str().empty()) layer.warnings.push_back(w.str());
     contours = std::move(again);
     layer.open_pieces = open;
   }

@@ -19,6 +19,7 @@ add_executable(mlslice_core_tests
   core/convex_hull_test.cpp
   core/critical_entities_test.cpp
   core/integral_line_test.cpp
+  core/loop_fragments_test.cpp
   core/loop_recovery_test.cpp
   core/mls_evaluate_test.cpp
   core/mls_kernel_test.cpp

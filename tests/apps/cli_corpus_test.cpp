@@ -1,4 +1,4 @@
-// Real parts (bench/corpus), a subset small enough for ctest: four CAD parts exported by
+// Real parts (bench/corpus), a subset small enough for ctest: five CAD parts exported by
 // OpenSCAD (tests/data/corpus), sampled at 20k points by area with face normals, run
 // through `mlslice analyze` and `mlslice slice` as a user runs them, and compared with
 // the exact slices of their meshes (bench/corpus_tool.cpp). The whole corpus at 100k points
@@ -32,10 +32,13 @@ std::vector<int> int_list(const std::string& json, const std::string& key) {
   return v;
 }
 
-// Each layer's (contours, status) in a slice report, in order.
+// Each layer's (contours, status) in a slice report, in order: from its "layers" array on
+// (the settings and the cut before it have "contours" keys of their own).
 std::vector<std::pair<int, std::string>> layer_statuses(const std::string& report) {
   std::vector<std::pair<int, std::string>> out;
-  for (std::size_t at = 0; (at = report.find("\"contours\": ", at)) != std::string::npos;) {
+  const std::size_t layers = report.find("\"layers\": [");
+  if (layers == std::string::npos) return out;
+  for (std::size_t at = layers; (at = report.find("\"contours\": ", at)) != std::string::npos;) {
     const int n = std::atoi(report.c_str() + at + 12);
     const std::size_t s = report.find("\"status\": \"", at);
     if (s == std::string::npos) break;
@@ -76,7 +79,8 @@ double json_number(const std::string& json, const std::string& key) {
 }  // namespace
 
 TEST_CASE("real parts at 20k points: no layer certified ok with a wrong contour count", "[cli][corpus]") {
-  const std::string part = GENERATE(as<std::string>{}, "chamfers", "stairs", "lowpoly");
+  // All five parts, whatever the source of ζ and its seeds (docs/slicing.md, step 2).
+  const std::string part = GENERATE(as<std::string>{}, "chamfers", "stairs", "lowpoly", "example004", "fins");
   CAPTURE(part);
   TempDir d;
   const Prepared p = prepare(d, part);

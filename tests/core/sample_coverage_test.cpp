@@ -118,3 +118,28 @@ TEST_CASE("samples straddle a plane through the part, not one past its top or bo
     CHECK_FALSE(samples_straddle(s.cloud, slab, f, z));
   }
 }
+
+TEST_CASE("a wall ending at a face between its samples and the plane leaves nothing uncovered", "[coverage]") {
+  // The box with a hole (z from -6 to 6 mm), 0.1 h over its top face: the slab holds the
+  // top of its walls and of the hole's wall, steep samples under the plane, and no
+  // contour is there to cover them. The walls end at the top face under the plane, so they
+  // stand for nothing the plane should cut.
+  const auto s = test::sampled_surface(ShapeKind::BoxWithHole, 20000);
+  const HeightFunction f;
+  const double z = 6.0 + 0.1 * s.h;
+  const std::vector<std::uint32_t> slab = slab_samples(s.cloud, f, z, s.h);
+  std::size_t steep = 0;
+  for (const std::uint32_t i : slab) steep += std::abs(s.cloud.normals[i].z()) < kFaceParallel;
+  CHECK(steep >= 10 * kMinUncovered);
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  CHECK(uncovered_samples(s.cloud, slab, f, z, s.h, {}, where) == 0);
+  CHECK(uncovered_sample_indices(s.cloud, slab, f, z, s.h, {}).empty());
+  // 0.1 h under the top face the walls cross the plane, the face in the slab above it: with
+  // no contour the walls' samples are left out (the face is beyond the plane, not between).
+  const double under = 6.0 - 0.1 * s.h;
+  const std::vector<std::uint32_t> near_top = slab_samples(s.cloud, f, under, s.h);
+  CHECK(uncovered_samples(s.cloud, near_top, f, under, s.h, {}, where) >= 10 * kMinUncovered);
+  // At mid-height no face is near: all of the walls' samples are left out.
+  const std::vector<std::uint32_t> mid = slab_samples(s.cloud, f, 0.0, s.h);
+  CHECK(uncovered_samples(s.cloud, mid, f, 0.0, s.h, {}, where) >= 10 * kMinUncovered);
+}
