@@ -17,9 +17,10 @@ namespace mlslice {
 
 // A loop shorter than kFragmentLength h with a point within kFragmentReach grid cells of a
 // longer loop is a fragment, whether or not that longer loop is one itself: of a chain of
-// beads, only those with no longer loop within reach stay. Both chosen on the real-part corpus, the loops alone against
-// the meshes' counts (docs/slicing.md, step 2): beads lie within the grid's zigzag about the
-// zero set (a cell or so) of the loop they break from, and are a few h long at most.
+// beads, only those with no longer loop within reach stay. Both values were chosen on the
+// real-part corpus, the loops alone against the meshes' counts (docs/slicing.md, step 2):
+// beads lie within the grid's zigzag about the zero set (a cell or so) of the loop they
+// break from, and are a few h long at most.
 constexpr double kFragmentLength = 8.0;
 constexpr double kFragmentReach = 1.5;
 
