@@ -62,6 +62,9 @@ const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
   return c;
 }
 
+// The plane kFaceReach h past a flat face is past the MLS surface's rounding of the face's
+// edge (over about h); the recovery rungs look there, and level_loops keeps its fragments nearer a face.
+constexpr double kFaceReach = 1.0;
 // The level-set loops at zs on the combinatorial surface's components that count. On a
 // surface whose sides came from the MLS rule, less those that are no part of the MLS
 // surface (energy maxima along n: pockets of g inside walls thinner than the kernel,
@@ -81,7 +84,15 @@ std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurf
                                return true;
                              }),
               loops.end());
-  drop_fragments(loops, surface.h(), c.surface.cell);
+  // Not within kFaceReach h of a flat face: there the loops count the rounding of the face's
+  // edge, which the flat-face rung (recover_with_loops) replaces by the outline h past the
+  // face when the count is not ζ; left out as fragments, the rounding would be kept as the
+  // layer's contours (measured: the sampled box with a hole, 0.05 mm over its bottom face,
+  // a hole 13.7 mm across for 12).
+  const double h = surface.h();
+  const bool near_face = std::any_of(c.flat_heights.begin(), c.flat_heights.end(),
+                                     [&](double face) { return std::abs(face - zs) < kFaceReach * h; });
+  if (!near_face) drop_fragments(loops, h, c.surface.cell);
   return loops;
 }
 
@@ -108,9 +119,6 @@ void note_pockets(const std::vector<Eigen::Vector3d>& pockets, Layer& layer) {
   layer.warnings.push_back(w.str());
 }
 
-// The plane kFaceReach h past a flat face is past the MLS surface's rounding of the face's
-// edge (over about h); the rungs below look there.
-constexpr double kFaceReach = 1.0;
 // Closer to a face than this (in h) a plane is on it, with no side.
 constexpr double kOnFace = 1e-6;
 
@@ -538,16 +546,9 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     plane.stop_radius = sc.stop_radius;
   }
   // Seeds: a point of each combinatorial loop, or where each Reeb arc crosses the plane
-  // (its polyline runs downward). With ζ from the critical points, the combinatorial
-  // surface's loops (where it was built, whether or not it holds its checks) seed as well,
-  // so that the count compared with ζ is not found only from seeds ζ placed: an arc's
-  // polyline can miss the plane's contour (a flat face's rim, a short arc). What they find
-  // is marched on g = 0 like any contour; one that ζ does not count makes the layer fail
-  // its certificate, which is what the certificate is for.
+  // (its polyline runs downward).
   std::vector<Eigen::Vector3d> seeds;
   for (const LevelLoop& l : loops) seeds.push_back(l.points.front());
-  if (!comb && analysis.combinatorial)
-    for (const LevelLoop& l : level_loops(*analysis.combinatorial, surface, zs)) seeds.push_back(l.points.front());
   const std::vector<GraphArc> no_arcs;
   for (const GraphArc& arc : comb ? no_arcs : analysis.reeb.arcs) {
     const double top = ents[static_cast<std::size_t>(arc.upper)].height;
