@@ -17,6 +17,19 @@ int scalar_size(const std::string& type) {
   return 0;
 }
 
+// An element with records but no properties occupies no bytes, so nothing bounds its
+// count; CGAL's reader loops over every record (a fuzzed header with 1.6e14 of them ran
+// past the fuzzer's 10 s limit). Called where the element's declaration ends: at the
+// next element line or at end_header.
+template <class Fail>
+void refuse_empty_records(const PlyHeader& header, const Fail& fail) {
+  if (header.elements.empty()) return;
+  const PlyElement& e = header.elements.back();
+  if (e.count > 0 && e.properties.empty())
+    fail("element '" + e.name + "' has " + std::to_string(e.count) +
+         " records but no properties, expected a property line after its element line");
+}
+
 }  // namespace
 
 bool PlyElement::fixed_size() const {
@@ -83,6 +96,7 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
         fail("unknown PLY format '" + enc + "', expected ascii, binary_little_endian or binary_big_endian");
       saw_format = true;
     } else if (word == "element") {
+      refuse_empty_records(header, fail);
       PlyElement e;
       std::string count;
       in >> e.name >> count;
@@ -124,6 +138,7 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& source) 
           fail("property '" + p.name + "' declared twice in element '" + header.elements.back().name + "'");
       header.elements.back().properties.push_back(p);
     } else if (word == "end_header") {
+      refuse_empty_records(header, fail);
       break;
     } else {
       fail("unexpected '" + word + "' in the PLY header");

@@ -165,3 +165,21 @@ TEST_CASE("a PLY element declared twice is refused (found by fuzzing)", "[read][
                                      << std::string(13, '\0');
   CHECK_THROWS_WITH(mlslice::read_point_cloud(f), f + ":7: element 'vertex' declared twice");
 }
+
+TEST_CASE("a PLY element with records but no properties is refused (found by fuzzing)", "[read][ply]") {
+  mlslice::test::TempDir d;
+  const std::string f = d.file("empty.ply");
+  std::ofstream(f, std::ios::binary) << "ply\nformat binary_little_endian 1.0\nelement rTex 159910599101627\n"
+                                        "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                                        "end_header\n"
+                                     << std::string(12, '\0');
+  CHECK_THROWS_WITH(mlslice::read_point_cloud(f),
+                    f + ":4: element 'rTex' has 159910599101627 records but no properties, expected a property "
+                        "line after its element line");
+  const std::string g = d.file("empty_last.ply");
+  std::ofstream(g, std::ios::binary) << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                        "property float y\nproperty float z\nelement face 3\nend_header\n0 0 0\n";
+  CHECK_THROWS_WITH(mlslice::read_point_cloud(g),
+                    g + ":8: element 'face' has 3 records but no properties, expected a property line after its "
+                        "element line");
+}
