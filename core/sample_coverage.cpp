@@ -141,6 +141,33 @@ CoverageCheck check_coverage(const PointCloud& cloud, const std::vector<std::uin
   return out;
 }
 
+std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  if (cloud.normals.empty()) return 0;
+  ContourReach reach(f, h, contours);
+  std::size_t out = 0;
+  for (const std::uint32_t i : slab) {
+    if (steep(cloud, i, f)) continue;
+    const double above = f(cloud.points[i]) - zs;  // the sample's height over the plane
+    if (std::abs(above) < kOnPlane * h) continue;
+    const Eigen::Vector3d q = f.onto(cloud.points[i], zs);
+    if (reach.within(q, kBuriedRadius * h)) continue;
+    const bool material = cloud.normals[i].dot(f.d) * above > 0.0;
+    if (reach.inside(q) != material && out++ == 0) where = cloud.points[i];
+  }
+  return out;
+}
+
+bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
+                   double h, const std::vector<Contour>& contours) {
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  if (unsupported_contours(cloud, slab, f, zs, h, contours, where) > 0) return false;
+  if (wrong_side_samples(cloud, slab, f, zs, h, contours, where) > 0) return false;
+  const CoverageCheck c = check_coverage(cloud, slab, f, zs, h, contours);
+  if (c.uncovered > 0 || c.buried > 0) return false;
+  return !contours.empty() || !samples_straddle(cloud, slab, f, zs);
+}
+
 std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
   const CoverageCheck c = check_coverage(cloud, slab, f, zs, h, contours);

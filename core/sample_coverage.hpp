@@ -107,6 +107,33 @@ std::vector<std::uint32_t> slab_samples(const PointCloud& cloud, const HeightFun
 // the mesh and samples on both sides).
 bool samples_straddle(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                       double zs);
+
+// Samples of faces nearly parallel to the plane (the ones the tests above leave out) on
+// the wrong side of the contours: such a face within the slab has the part's material on
+// its inner side (against its normal), so the plane a fraction of h past it cuts
+// material under the sample's point when the sample is above the plane and faces up (or
+// is below and faces down), and air otherwise. A sample whose point on the plane is
+// farther than kBuriedRadius h from every contour (the MLS surface rounds a face's edge
+// within it) and inside the contours where air is due, or outside where material is, is
+// on the wrong side: the MLS surface closed a slit or rounded a face's edge away (the
+// corpus stairs, a plane 0.02 mm over the bottom of a horizontal duct 5.3 mm across: the
+// duct's floor under the plane faces up, and the contours filled the slit it cuts).
+// Samples within kOnPlane h of the plane have no side. Returns how many, and one of them
+// in `where`; none without normals.
+constexpr double kOnPlane = 1e-6;
+std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
+
+// Whether the samples of `slab` agree with the contours with no exception, stricter than
+// the tests that make a layer Uncovered (kMinUncovered samples or more): no slab sample
+// left out (uncovered_samples), buried (buried_samples) or on the wrong side
+// (wrong_side_samples), every contour with samples beside it (unsupported_contours), and
+// with no contour, no samples on both sides of the plane (samples_straddle). The slicer
+// asks it of a layer whose count may be on the wrong side of an event of the
+// combinatorial surface (core/slicer.cpp, settle_near_event).
+bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
+                   double h, const std::vector<Contour>& contours);
+
 std::size_t uncovered_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
 std::size_t unsupported_contours(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,

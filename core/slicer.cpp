@@ -373,6 +373,23 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
   layer.warnings.push_back(w.str());
 }
 
+// A layer note_near_event made NearEvent from Ok is Ok again where the slab's samples
+// agree with its contours with no exception (core/sample_coverage.hpp, samples_agree),
+// and its warning `band_warning` is dropped. Next to an event the doubt is on which side
+// of the plane the part's own event lies; had the part a contour the MLS surface lacks
+// here, its samples within kCoverSlab h of the plane would lie far from every contour or
+// inside one, had it one fewer, the extra contour would have no samples beside it, and
+// had the surface closed a slit there, the slit's floor or ceiling would lie on the wrong
+// side of the contours. Measured on the corpus at 100k points (docs/real-parts.md): clean, 113 of 164 such
+// layers Ok again, each with the mesh's count; the 28 with a wrong count stay NearEvent.
+void settle_near_event(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                       double zs, double h, const std::vector<Contour>& contours, std::size_t band_warning,
+                       Layer& layer) {
+  if (layer.status != LayerStatus::NearEvent || !samples_agree(cloud, slab, f, zs, h, contours)) return;
+  layer.status = LayerStatus::Ok;
+  layer.warnings.erase(layer.warnings.begin() + static_cast<std::ptrdiff_t>(band_warning));
+}
+
 // A layer whose count agrees (Ok) with a contour no sample supports is NearEvent
 // (core/sample_coverage.hpp, unsupported_contours).
 void note_unsupported(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
@@ -783,8 +800,16 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // A count that agrees with a ζ(z) from a failed analysis proves nothing.
   if (!comb && !analysis.failures.empty() && layer.status != LayerStatus::Mismatch)
     layer.status = LayerStatus::Unverified;
+  const bool ok_before_band = layer.status == LayerStatus::Ok;
+  const std::size_t band_warning = layer.warnings.size();
   if (comb && (layer.status == LayerStatus::Ok || layer.status == LayerStatus::Mismatch))
     note_near_event(*comb, surface, zs, layer);
+  // Settled by the samples only on a scan whose noise the analysis finds negligible (its
+  // wander of the zero set at most kMinEventWander h, as for note_near_extremum): at 0.2 %
+  // noise the corpus's example001 had a ring 1.75 mm wide (0.95 h) under its top merged
+  // into 1 contour for 2, every sample within kBuriedRadius h of it, and the samples agreed.
+  const bool band_doubt =
+      comb && ok_before_band && layer.status == LayerStatus::NearEvent && !(analysis.noise_wander > kMinEventWander);
   if (!comb) note_near_extremum(ents, analysis.noise_wander, zs, h, layer);
   // Next to one of the surface's own critical heights the slab of the coverage test holds
   // the near-tangent surface about it, far along the plane from the contour (measured:
@@ -793,9 +818,10 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   for (const CriticalPoint& e : ents) near_critical |= !comb && std::abs(e.height - zs) < kEventBand * h;
   note_pockets(pockets, layer);
   // One pass over the samples for both coverage tests.
-  const std::vector<std::uint32_t> slab = layer.status == LayerStatus::Ok || !near_critical
+  const std::vector<std::uint32_t> slab = layer.status == LayerStatus::Ok || !near_critical || band_doubt
                                               ? slab_samples(surface.cloud(), f, zs, h)
                                               : std::vector<std::uint32_t>{};
+  if (band_doubt) settle_near_event(surface.cloud(), slab, f, zs, h, contours, band_warning, layer);
   note_unsupported(surface.cloud(), slab, f, zs, h, contours, layer);
   if (!near_critical) note_coverage(surface.cloud(), slab, f, zs, h, contours, layer);
   if (!near_critical) note_no_contours(surface.cloud(), slab, f, zs, layer);

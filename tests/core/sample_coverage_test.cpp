@@ -19,6 +19,19 @@ Contour circle(const Eigen::Vector3d& centre, double radius, int count = 400) {
   return c;
 }
 
+// The box with a hole's outline (30 x 24 mm) at height z, 200 points a side.
+Contour box_outline(double z) {
+  Contour c;
+  c.status = ContourStatus::Closed;
+  const Eigen::Vector2d corner[5] = {{-15, -12}, {15, -12}, {15, 12}, {-15, 12}, {-15, -12}};
+  for (int side = 0; side < 4; ++side)
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::Vector2d p = corner[side] + (k / 200.0) * (corner[side + 1] - corner[side]);
+      c.points.emplace_back(p.x(), p.y(), z);
+    }
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("the sphere's equator covers the samples at its height and has samples beside it", "[coverage]") {
@@ -142,4 +155,57 @@ TEST_CASE("a wall ending at a face between its samples and the plane leaves noth
   // At mid-height no face is near: all of the walls' samples are left out.
   const std::vector<std::uint32_t> mid = slab_samples(s.cloud, f, 0.0, s.h);
   CHECK(uncovered_samples(s.cloud, mid, f, 0.0, s.h, {}, where) >= 10 * kMinUncovered);
+}
+
+TEST_CASE("samples agree with contours only with no sample left out, buried or missing", "[coverage]") {
+  auto s = test::sampled_surface(ShapeKind::Sphere, 20000);  // r = 10
+  const HeightFunction f;
+  const std::vector<Contour> equator{circle(Eigen::Vector3d::Zero(), 10.0)};
+  CHECK(samples_agree(s.cloud, slab_samples(s.cloud, f, 0.0, s.h), f, 0.0, s.h, equator));
+  // No contour where the sphere is cut; a contour beside the part, with none of its samples.
+  CHECK_FALSE(samples_agree(s.cloud, slab_samples(s.cloud, f, 0.0, s.h), f, 0.0, s.h, {}));
+  const std::vector<Contour> beside{equator.front(), circle(Eigen::Vector3d(10.0 + 4.0 * s.h + 2.0, 0.0, 0.0), 2.0)};
+  CHECK_FALSE(samples_agree(s.cloud, slab_samples(s.cloud, f, 0.0, s.h), f, 0.0, s.h, beside));
+  // Past the top nothing is cut and no contour is needed.
+  const double over = 10.0 + 0.5 * s.h;
+  CHECK(samples_agree(s.cloud, slab_samples(s.cloud, f, over, s.h), f, over, s.h, {}));
+  // One steep sample far from the equator: fewer than kMinUncovered, which the Uncovered
+  // test lets through, and enough to keep the samples from agreeing.
+  s.cloud.points.push_back(Eigen::Vector3d(30.0, 0.0, 0.0));
+  s.cloud.normals.push_back(Eigen::Vector3d(1.0, 0.0, 0.0));
+  const std::vector<std::uint32_t> slab = slab_samples(s.cloud, f, 0.0, s.h);
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  CHECK(uncovered_samples(s.cloud, slab, f, 0.0, s.h, equator, where) == 1);
+  CHECK(where.x() == 30.0);
+  CHECK_FALSE(samples_agree(s.cloud, slab, f, 0.0, s.h, equator));
+}
+
+TEST_CASE("samples of a hole the contours close keep them from agreeing", "[coverage]") {
+  // The box with a hole (30 x 24 x 12 mm, a hole of radius 6 through it), at mid-height.
+  const auto s = test::sampled_surface(ShapeKind::BoxWithHole, 20000);
+  const HeightFunction f;
+  const std::vector<std::uint32_t> slab = slab_samples(s.cloud, f, 0.0, s.h);
+  CHECK_FALSE(samples_agree(s.cloud, slab, f, 0.0, s.h, {box_outline(0.0)}));
+  CHECK(samples_agree(s.cloud, slab, f, 0.0, s.h, {box_outline(0.0), circle(Eigen::Vector3d::Zero(), 6.0)}));
+}
+
+TEST_CASE("samples of a face by the plane lie on its side of the contours", "[coverage]") {
+  // The box with a hole's top face (z = 6) faces up: 0.1 h under it the plane cuts
+  // material under its samples, 0.1 h over it air.
+  const auto s = test::sampled_surface(ShapeKind::BoxWithHole, 20000);
+  const HeightFunction f;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  const double under = 6.0 - 0.1 * s.h, over = 6.0 + 0.1 * s.h;
+  const std::vector<std::uint32_t> below = slab_samples(s.cloud, f, under, s.h);
+  const std::vector<Contour> cut{box_outline(under), circle(Eigen::Vector3d(0.0, 0.0, under), 6.0)};
+  CHECK(wrong_side_samples(s.cloud, below, f, under, s.h, cut, where) == 0);
+  CHECK(wrong_side_samples(s.cloud, below, f, under, s.h, {}, where) > 0);  // the part's top lost
+  CHECK(where.z() == Approx(6.0));
+  const std::vector<std::uint32_t> above = slab_samples(s.cloud, f, over, s.h);
+  CHECK(wrong_side_samples(s.cloud, above, f, over, s.h, {}, where) == 0);
+  // An outline over the face, as where the surface would bulge past it: the face's samples
+  // farther than kBuriedRadius h inside it are on the wrong side.
+  CHECK(wrong_side_samples(s.cloud, above, f, over, s.h, {box_outline(over)}, where) > 0);
+  CHECK(where.z() == Approx(6.0));
+  CHECK_FALSE(samples_agree(s.cloud, above, f, over, s.h, {box_outline(over)}));
 }
