@@ -65,6 +65,17 @@ const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
 // The plane kFaceReach h past a flat face is past the MLS surface's rounding of the face's
 // edge (over about h); the recovery rungs look there, and level_loops keeps its fragments nearer a face.
 constexpr double kFaceReach = 1.0;
+
+// The combinatorial surface's flat face nearest the plane zs if it lies within kFaceReach
+// h of it, else null.
+const double* near_flat_face(const CombinatorialAnalysis& c, double zs, double h) {
+  const auto& faces = c.flat_heights;
+  const auto nearest = std::min_element(faces.begin(), faces.end(),
+                                        [&](double a, double b) { return std::abs(a - zs) < std::abs(b - zs); });
+  if (nearest == faces.end() || !(std::abs(*nearest - zs) < kFaceReach * h)) return nullptr;
+  return &*nearest;
+}
+
 // The level-set loops at zs on the combinatorial surface's components that count. On a
 // surface whose sides came from the MLS rule, less those that are no part of the MLS
 // surface (energy maxima along n: pockets of g inside walls thinner than the kernel,
@@ -89,10 +100,7 @@ std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurf
   // face when the count is not ζ; left out as fragments, the rounding would be kept as the
   // layer's contours (measured: the sampled box with a hole, 0.05 mm over its bottom face,
   // a hole 13.7 mm across for 12).
-  const double h = surface.h();
-  const bool near_face = std::any_of(c.flat_heights.begin(), c.flat_heights.end(),
-                                     [&](double face) { return std::abs(face - zs) < kFaceReach * h; });
-  if (!near_face) drop_fragments(loops, h, c.surface.cell);
+  if (!near_flat_face(c, zs, surface.h())) drop_fragments(loops, surface.h(), c.surface.cell);
   return loops;
 }
 
@@ -141,14 +149,11 @@ struct PastFace {
 };
 bool past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, double zs, PastFace& out) {
   const double h = surface.h();
-  const auto& faces = comb.flat_heights;
-  const auto nearest = std::min_element(faces.begin(), faces.end(),
-                                        [&](double a, double b) { return std::abs(a - zs) < std::abs(b - zs); });
-  if (nearest == faces.end() || !(std::abs(*nearest - zs) < kFaceReach * h)) return false;
-  if (std::abs(*nearest - zs) < kOnFace * h) return false;
+  const double* nearest = near_flat_face(comb, zs, h);
+  if (!nearest || std::abs(*nearest - zs) < kOnFace * h) return false;
   out.face = *nearest;
   out.beyond = out.face + std::copysign(kFaceReach * h, zs - out.face);
-  for (const double other : faces)
+  for (const double other : comb.flat_heights)
     if (other != out.face && (other - out.face) * (other - out.beyond) <= 0) return false;
   out.loops = level_loops(comb, surface, out.beyond);
   return true;
@@ -380,8 +385,9 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
 // here, its samples within kCoverSlab h of the plane would lie far from every contour or
 // inside one, had it one fewer, the extra contour would have no samples beside it, and
 // had the surface closed a slit there, the slit's floor or ceiling would lie on the wrong
-// side of the contours. Measured on the corpus at 100k points (docs/real-parts.md): clean, 113 of 164 such
-// layers Ok again, each with the mesh's count; the 28 with a wrong count stay NearEvent.
+// side of the contours. Measured on the corpus at 100k points (docs/real-parts.md):
+// clean, 113 of 164 such layers Ok again, each with the mesh's count; the 28 with a wrong
+// count stay NearEvent. Asked only on a scan with negligible noise (slice_plane).
 void settle_near_event(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                        double zs, double h, const std::vector<Contour>& contours, std::size_t band_warning,
                        Layer& layer) {

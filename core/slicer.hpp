@@ -34,10 +34,11 @@ struct SliceContour {
 // duct closing, the perforated plate's hole rims next to its faces); on a scan with
 // negligible noise, a layer whose count agrees is Ok again where every sample near the
 // plane agrees with its contours (core/sample_coverage.hpp, samples_agree; core/
-// slicer.cpp, settle_near_event); with critical points for ζ, when a layer whose count agrees lies within kEventWanders wanders of the noise
-// of a minimum or maximum (core/slicer.cpp, note_near_extremum); also when a layer
-// whose count agrees has a contour with no sample beside it at its height
-// (core/sample_coverage.hpp, unsupported_contours: the MLS surface reaches past a face).
+// slicer.cpp, settle_near_event); with critical points for ζ, when a layer whose count
+// agrees lies within kEventWanders wanders of the noise of a minimum or maximum
+// (core/slicer.cpp, note_near_extremum); also when a layer whose count agrees has a
+// contour with no sample beside it at its height (core/sample_coverage.hpp,
+// unsupported_contours: the MLS surface reaches past a face).
 // Uncovered: samples near the plane lie far from every contour, or deep inside them
 // (core/sample_coverage.hpp, uncovered_samples and buried_samples): the MLS surface lost
 // the feature they sample or closed a hole, whatever the count.
