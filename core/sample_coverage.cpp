@@ -1,7 +1,9 @@
 #include "core/sample_coverage.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "core/point_in_polygon.hpp"
@@ -110,6 +112,45 @@ class FaceBetween {
   std::unique_ptr<UniformGridIndex> index_;
 };
 
+// The contours' points at most kCoverStep h apart with the contour's outward normal there
+// (its tangent × d: a contour runs counter-clockwise seen from +d round material and
+// clockwise round a hole, core/contour_march.hpp), to ask which way the contour nearest a
+// sample faces.
+class ContourFacing {
+ public:
+  ContourFacing(const HeightFunction& f, double h, const std::vector<Contour>& contours) : d_(f.d) {
+    for (const Contour& c : contours) {
+      const std::size_t first = along_.size();
+      densify_contour(c, kCoverStep * h, along_);
+      for (std::size_t k = first; k < along_.size(); ++k) {
+        const Eigen::Vector3d& next = k + 1 < along_.size() ? along_[k + 1] : along_[first];
+        normals_.push_back((next - along_[k]).cross(d_).normalized());
+      }
+    }
+    if (!along_.empty()) index_ = std::make_unique<UniformGridIndex>(along_, kCoverRadius * h);
+  }
+  // Whether the contour point nearest `q` within `radius` faces against `n` (a sample's
+  // normal); false where no contour point is that near.
+  bool faces_against(const Eigen::Vector3d& q, const Eigen::Vector3d& n, double radius) const {
+    if (!index_) return false;
+    thread_local std::vector<std::uint32_t> hits;
+    index_->radius_search(q, radius, hits);
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t nearest = 0;
+    for (const std::uint32_t k : hits)
+      if ((along_[k] - q).squaredNorm() < best) {
+        best = (along_[k] - q).squaredNorm();
+        nearest = k;
+      }
+    return !hits.empty() && normals_[nearest].dot(n - n.dot(d_) * d_) < 0.0;
+  }
+
+ private:
+  Eigen::Vector3d d_;
+  std::vector<Eigen::Vector3d> along_, normals_;
+  std::unique_ptr<UniformGridIndex> index_;
+};
+
 }  // namespace
 
 std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, const std::vector<std::uint32_t>& slab,
@@ -158,11 +199,27 @@ std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::u
   return out;
 }
 
+std::size_t misfacing_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  if (cloud.normals.empty()) return 0;
+  const ContourFacing facing(f, h, contours);
+  const FaceBetween face(cloud, slab, f, zs, h);
+  std::size_t out = 0;
+  for (const std::uint32_t i : slab) {
+    if (!steep(cloud, i, f)) continue;
+    const Eigen::Vector3d q = f.onto(cloud.points[i], zs);
+    if (face.ends_before_plane(cloud.points[i], q)) continue;
+    if (facing.faces_against(q, cloud.normals[i], kCoverRadius * h) && out++ == 0) where = cloud.points[i];
+  }
+  return out;
+}
+
 bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
                    double h, const std::vector<Contour>& contours) {
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
   if (unsupported_contours(cloud, slab, f, zs, h, contours, where) > 0) return false;
   if (wrong_side_samples(cloud, slab, f, zs, h, contours, where) > 0) return false;
+  if (misfacing_samples(cloud, slab, f, zs, h, contours, where) > 0) return false;
   const CoverageCheck c = check_coverage(cloud, slab, f, zs, h, contours);
   if (c.uncovered > 0 || c.buried > 0) return false;
   return !contours.empty() || !samples_straddle(cloud, slab, f, zs);

@@ -124,11 +124,22 @@ constexpr double kOnPlane = 1e-6;
 std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                                double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
 
+// Steep slab samples (as for uncovered_samples, whose face does not end before the plane)
+// that face against the contour nearest them within kCoverRadius h: the contour's outward
+// normal there and the sample's normal, both along the plane, more than 90° apart. Where
+// the MLS surface merged a wall or ring thinner than its kernel into one contour between
+// the two faces (at 0.2 % noise the corpus's example001, a ring 1.75 mm = 0.95 h wide
+// round the top of its hole: 1 contour for 2), the samples of one face are on it, within
+// every radius above, and face against it. Returns how many, and one of them in `where`;
+// none without normals.
+std::size_t misfacing_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where);
+
 // Whether the samples of `slab` agree with the contours with no exception, stricter than
 // the tests that make a layer Uncovered (kMinUncovered samples or more): no slab sample
-// left out (uncovered_samples), buried (buried_samples) or on the wrong side
-// (wrong_side_samples), every contour with samples beside it (unsupported_contours), and
-// with no contour, no samples on both sides of the plane (samples_straddle). The slicer
+// left out (uncovered_samples), buried (buried_samples), on the wrong side
+// (wrong_side_samples) or facing against the contours (misfacing_samples), every contour with samples beside it
+// (unsupported_contours), and with no contour, no samples on both sides of the plane (samples_straddle). The slicer
 // asks it of a layer whose count may be on the wrong side of an event of the
 // combinatorial surface (core/slicer.cpp, settle_near_event).
 bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,

@@ -383,11 +383,12 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
 // and its warning `band_warning` is dropped. Next to an event the doubt is on which side
 // of the plane the part's own event lies; had the part a contour the MLS surface lacks
 // here, its samples within kCoverSlab h of the plane would lie far from every contour or
-// inside one, had it one fewer, the extra contour would have no samples beside it, and
-// had the surface closed a slit there, the slit's floor or ceiling would lie on the wrong
-// side of the contours. Measured on the corpus at 100k points (docs/real-parts.md):
-// clean, 113 of 164 such layers Ok again, each with the mesh's count; the 28 with a wrong
-// count stay NearEvent. Asked only on a scan with negligible noise (slice_plane).
+// inside one, had it one fewer, the extra contour would have no samples beside it, had
+// the surface closed a slit there, the slit's floor or ceiling would lie on the wrong
+// side of the contours, and had it merged a thin wall or ring into one contour, one of
+// its faces' samples would face against that contour. Measured on the corpus at 100k points (docs/real-parts.md):
+// clean, 100 of 164 such layers Ok again, each with the mesh's count, the 28 with a
+// wrong count still NearEvent; at 0.2 % noise 14, each right.
 void settle_near_event(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                        double zs, double h, const std::vector<Contour>& contours, std::size_t band_warning,
                        Layer& layer) {
@@ -810,12 +811,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   const std::size_t band_warning = layer.warnings.size();
   if (comb && (layer.status == LayerStatus::Ok || layer.status == LayerStatus::Mismatch))
     note_near_event(*comb, surface, zs, layer);
-  // Settled by the samples only on a scan whose noise the analysis finds negligible (its
-  // wander of the zero set at most kMinEventWander h, as for note_near_extremum): at 0.2 %
-  // noise the corpus's example001 had a ring 1.75 mm wide (0.95 h) under its top merged
-  // into 1 contour for 2, every sample within kBuriedRadius h of it, and the samples agreed.
-  const bool band_doubt =
-      comb && ok_before_band && layer.status == LayerStatus::NearEvent && !(analysis.noise_wander > kMinEventWander);
+  const bool band_doubt = comb && ok_before_band && layer.status == LayerStatus::NearEvent;
   if (!comb) note_near_extremum(ents, analysis.noise_wander, zs, h, layer);
   // Next to one of the surface's own critical heights the slab of the coverage test holds
   // the near-tangent surface about it, far along the plane from the contour (measured:

@@ -31,14 +31,14 @@ struct SliceContour {
 // counts there (core/slicer.cpp, note_near_event): there the
 // count is the MLS surface's, and the scanned part's event may lie on the other side of
 // the plane, closer than the sampling resolves (measured on the corpus: the stairs'
-// duct closing, the perforated plate's hole rims next to its faces); on a scan with
-// negligible noise, a layer whose count agrees is Ok again where every sample near the
-// plane agrees with its contours (core/sample_coverage.hpp, samples_agree; core/
-// slicer.cpp, settle_near_event); with critical points for ζ, when a layer whose count
-// agrees lies within kEventWanders wanders of the noise of a minimum or maximum
-// (core/slicer.cpp, note_near_extremum); also when a layer whose count agrees has a
-// contour with no sample beside it at its height (core/sample_coverage.hpp,
-// unsupported_contours: the MLS surface reaches past a face).
+// duct closing, the perforated plate's hole rims next to its faces); a layer whose count
+// agrees is Ok again where every sample near the plane agrees with its contours
+// (core/sample_coverage.hpp, samples_agree; core/slicer.cpp, settle_near_event); with
+// critical points for ζ, when a layer whose count agrees lies within kEventWanders
+// wanders of the noise of a minimum or maximum (core/slicer.cpp, note_near_extremum);
+// also when a layer whose count agrees has a contour with no sample beside it at its
+// height (core/sample_coverage.hpp, unsupported_contours: the MLS surface reaches past a
+// face).
 // Uncovered: samples near the plane lie far from every contour, or deep inside them
 // (core/sample_coverage.hpp, uncovered_samples and buried_samples): the MLS surface lost
 // the feature they sample or closed a hole, whatever the count.

@@ -1,5 +1,6 @@
 #include "core/sample_coverage.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -186,7 +187,9 @@ TEST_CASE("samples of a hole the contours close keep them from agreeing", "[cove
   const HeightFunction f;
   const std::vector<std::uint32_t> slab = slab_samples(s.cloud, f, 0.0, s.h);
   CHECK_FALSE(samples_agree(s.cloud, slab, f, 0.0, s.h, {box_outline(0.0)}));
-  CHECK(samples_agree(s.cloud, slab, f, 0.0, s.h, {box_outline(0.0), circle(Eigen::Vector3d::Zero(), 6.0)}));
+  Contour hole = circle(Eigen::Vector3d::Zero(), 6.0);
+  std::reverse(hole.points.begin(), hole.points.end());  // clockwise round a hole
+  CHECK(samples_agree(s.cloud, slab, f, 0.0, s.h, {box_outline(0.0), hole}));
 }
 
 TEST_CASE("samples of a face by the plane lie on its side of the contours", "[coverage]") {
@@ -197,7 +200,9 @@ TEST_CASE("samples of a face by the plane lie on its side of the contours", "[co
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
   const double under = 6.0 - 0.1 * s.h, over = 6.0 + 0.1 * s.h;
   const std::vector<std::uint32_t> below = slab_samples(s.cloud, f, under, s.h);
-  const std::vector<Contour> cut{box_outline(under), circle(Eigen::Vector3d(0.0, 0.0, under), 6.0)};
+  Contour hole = circle(Eigen::Vector3d(0.0, 0.0, under), 6.0);
+  std::reverse(hole.points.begin(), hole.points.end());
+  const std::vector<Contour> cut{box_outline(under), hole};
   CHECK(wrong_side_samples(s.cloud, below, f, under, s.h, cut, where) == 0);
   CHECK(wrong_side_samples(s.cloud, below, f, under, s.h, {}, where) > 0);  // the part's top lost
   CHECK(where.z() == Approx(6.0));
@@ -208,4 +213,48 @@ TEST_CASE("samples of a face by the plane lie on its side of the contours", "[co
   CHECK(wrong_side_samples(s.cloud, above, f, over, s.h, {box_outline(over)}, where) > 0);
   CHECK(where.z() == Approx(6.0));
   CHECK_FALSE(samples_agree(s.cloud, above, f, over, s.h, {box_outline(over)}));
+}
+
+TEST_CASE("samples facing against the contour nearest them: a thin ring merged into one contour", "[coverage]") {
+  // A ring 1 mm wide (0.5 h), walls of radius 10 and 11 sampled every 0.2 mm around and
+  // 0.1 mm up, normals outward from the material: towards the axis inside, away outside.
+  const double h = 2.0;
+  PointCloud ring;
+  for (int k = -5; k <= 5; ++k)
+    for (const double r : {10.0, 11.0})
+      for (int a = 0; a < static_cast<int>(2.0 * 3.14159265358979323846 * r / 0.2); ++a) {
+        const double t = a * 0.2 / r;
+        const Eigen::Vector3d radial(std::cos(t), std::sin(t), 0.0);
+        ring.points.push_back(r * radial + Eigen::Vector3d(0.0, 0.0, 0.1 * k));
+        ring.normals.push_back(r < 10.5 ? Eigen::Vector3d(-radial) : radial);
+      }
+  const HeightFunction f;
+  const std::vector<std::uint32_t> slab = slab_samples(ring, f, 0.0, h);
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  // Its two contours, the hole's clockwise: every sample faces with the contour beside it.
+  Contour hole = circle(Eigen::Vector3d::Zero(), 10.0);
+  std::reverse(hole.points.begin(), hole.points.end());
+  const std::vector<Contour> both{circle(Eigen::Vector3d::Zero(), 11.0), hole};
+  CHECK(misfacing_samples(ring, slab, f, 0.0, h, both, where) == 0);
+  CHECK(samples_agree(ring, slab, f, 0.0, h, both));
+  // One contour between the walls: every sample lies within 0.25 h of it, and the inner
+  // wall's face against it.
+  const std::vector<Contour> merged{circle(Eigen::Vector3d::Zero(), 10.5)};
+  Eigen::Vector3d left = Eigen::Vector3d::Zero();
+  CHECK(uncovered_samples(ring, slab, f, 0.0, h, merged, left) == 0);
+  CHECK(buried_samples(ring, slab, f, 0.0, h, merged, left) == 0);
+  CHECK(misfacing_samples(ring, slab, f, 0.0, h, merged, where) > 0);
+  CHECK(where.head<2>().norm() == Approx(10.0));
+  CHECK_FALSE(samples_agree(ring, slab, f, 0.0, h, merged));
+}
+
+TEST_CASE("samples facing against a contour run the wrong way round", "[coverage]") {
+  const auto s = test::sampled_surface(ShapeKind::Sphere, 20000);  // r = 10
+  const HeightFunction f;
+  const std::vector<std::uint32_t> slab = slab_samples(s.cloud, f, 0.0, s.h);
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  Contour equator = circle(Eigen::Vector3d::Zero(), 10.0);
+  CHECK(misfacing_samples(s.cloud, slab, f, 0.0, s.h, {equator}, where) == 0);
+  std::reverse(equator.points.begin(), equator.points.end());  // clockwise: a hole
+  CHECK(misfacing_samples(s.cloud, slab, f, 0.0, s.h, {equator}, where) == slab.size());
 }
