@@ -49,6 +49,7 @@ class ContourReach {
     if (!along_.empty()) index_ = std::make_unique<UniformGridIndex>(along_, kCoverRadius * h);
   }
   bool within(const Eigen::Vector3d& q, double radius) const { return index_ && has_point_within(*index_, q, radius); }
+  bool empty() const { return contours_.empty(); }
   bool inside(const Eigen::Vector3d& q) {
     if (polygons_.empty()) {
       f_.frame(u_, v_);
@@ -167,25 +168,26 @@ std::vector<std::uint32_t> uncovered_sample_indices(const PointCloud& cloud, con
   return out;
 }
 
-CoverageCheck check_coverage(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
-                             double zs, double h, const std::vector<Contour>& contours) {
-  ContourReach reach(f, h, contours);
-  const FaceBetween face(cloud, slab, f, zs, h);
+namespace {
+
+// The tests below with the contours' grids and the slab's faces built by the caller, so
+// that samples_agree builds each once for the three tests that use them.
+CoverageCheck coverage_of(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                          double zs, double h, ContourReach& reach, const FaceBetween& face) {
   CoverageCheck out;
   for (const std::uint32_t i : slab) {
     if (!steep(cloud, i, f)) continue;
     const Eigen::Vector3d q = f.onto(cloud.points[i], zs);
     if (reach.within(q, kBuriedRadius * h) || face.ends_before_plane(cloud.points[i], q)) continue;
     if (!reach.within(q, kCoverRadius * h) && out.uncovered++ == 0) out.uncovered_at = cloud.points[i];
-    if (!contours.empty() && reach.inside(q) && out.buried++ == 0) out.buried_at = cloud.points[i];
+    if (!reach.empty() && reach.inside(q) && out.buried++ == 0) out.buried_at = cloud.points[i];
   }
   return out;
 }
 
-std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
-                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+std::size_t wrong_side_of(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                          double zs, double h, ContourReach& reach, Eigen::Vector3d& where) {
   if (cloud.normals.empty()) return 0;
-  ContourReach reach(f, h, contours);
   std::size_t out = 0;
   for (const std::uint32_t i : slab) {
     if (steep(cloud, i, f)) continue;
@@ -199,11 +201,11 @@ std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::u
   return out;
 }
 
-std::size_t misfacing_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
-                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+std::size_t misfacing_of(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                         double zs, double h, const std::vector<Contour>& contours, const FaceBetween& face,
+                         Eigen::Vector3d& where) {
   if (cloud.normals.empty()) return 0;
   const ContourFacing facing(f, h, contours);
-  const FaceBetween face(cloud, slab, f, zs, h);
   std::size_t out = 0;
   for (const std::uint32_t i : slab) {
     if (!steep(cloud, i, f)) continue;
@@ -214,13 +216,34 @@ std::size_t misfacing_samples(const PointCloud& cloud, const std::vector<std::ui
   return out;
 }
 
+}  // namespace
+
+CoverageCheck check_coverage(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                             double zs, double h, const std::vector<Contour>& contours) {
+  ContourReach reach(f, h, contours);
+  return coverage_of(cloud, slab, f, zs, h, reach, FaceBetween(cloud, slab, f, zs, h));
+}
+
+std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  ContourReach reach(f, h, contours);
+  return wrong_side_of(cloud, slab, f, zs, h, reach, where);
+}
+
+std::size_t misfacing_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                              double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
+  return misfacing_of(cloud, slab, f, zs, h, contours, FaceBetween(cloud, slab, f, zs, h), where);
+}
+
 bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
                    double h, const std::vector<Contour>& contours) {
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
   if (unsupported_contours(cloud, slab, f, zs, h, contours, where) > 0) return false;
-  if (wrong_side_samples(cloud, slab, f, zs, h, contours, where) > 0) return false;
-  if (misfacing_samples(cloud, slab, f, zs, h, contours, where) > 0) return false;
-  const CoverageCheck c = check_coverage(cloud, slab, f, zs, h, contours);
+  ContourReach reach(f, h, contours);
+  const FaceBetween face(cloud, slab, f, zs, h);
+  if (wrong_side_of(cloud, slab, f, zs, h, reach, where) > 0) return false;
+  if (misfacing_of(cloud, slab, f, zs, h, contours, face, where) > 0) return false;
+  const CoverageCheck c = coverage_of(cloud, slab, f, zs, h, reach, face);
   if (c.uncovered > 0 || c.buried > 0) return false;
   return !contours.empty() || !samples_straddle(cloud, slab, f, zs);
 }
