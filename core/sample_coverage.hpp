@@ -141,7 +141,8 @@ std::size_t misfacing_samples(const PointCloud& cloud, const std::vector<std::ui
 // (wrong_side_samples) or facing against the contours (misfacing_samples), every contour with samples beside it
 // (unsupported_contours), and with no contour, no samples on both sides of the plane (samples_straddle). The slicer
 // asks it of a layer whose count may be on the wrong side of an event of the
-// combinatorial surface (core/slicer.cpp, settle_near_event).
+// combinatorial surface (core/slicer.cpp, settle_near_event) and of one the loop recovery
+// gave ζ contours (settle_recovered).
 bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
                    double h, const std::vector<Contour>& contours);
 

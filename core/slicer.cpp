@@ -285,6 +285,12 @@ std::string loop_disagreement(const std::vector<LevelLoop>& loops, const std::ve
 struct LoopRecovery {
   std::vector<Contour> contours;
   LayerStatus status = LayerStatus::Mismatch;
+  // Whether the samples may settle a Recovered layer (settle_recovered): not where the
+  // split rung replaced a contour by the loops it follows, which are the grid's, not the
+  // MLS surface's: measured on the clean corpus at 100k points, two such layers had
+  // samples agreeing and a wrong count (example001 5 contours for 2 next to its bottom,
+  // example013 4 for 3).
+  bool samples_may_settle = true;
   int zeta = 0;  // the layer's ζ: the loops' count, or the count h past a flat face
   int open = 0;  // pieces marched that did not close
   std::string warning;
@@ -350,6 +356,7 @@ LoopRecovery recover_with_loops(const CombinatorialAnalysis& comb, const MlsSurf
       w << "; recovered: " << split.split << " contour(s) following " << split.loops_taken
         << " loops (joined across a gap narrower than the kernel) replaced by those loops";
       if (split.as_loop > 0) w << " (" << split.as_loop << " of them as the loop itself, within a grid cell of it)";
+      r.samples_may_settle = false;
       return done(LayerStatus::Recovered);
     }
   }
@@ -395,6 +402,26 @@ void settle_near_event(const PointCloud& cloud, const std::vector<std::uint32_t>
   if (layer.status != LayerStatus::NearEvent || !samples_agree(cloud, slab, f, zs, h, contours)) return;
   layer.status = LayerStatus::Ok;
   layer.warnings.erase(layer.warnings.begin() + static_cast<std::ptrdiff_t>(band_warning));
+}
+
+// A layer the loop recovery gave ζ contours (Recovered, on the combinatorial surface's
+// route) is Ok where the slab's samples agree with its contours with no exception
+// (samples_agree, as settle_near_event asks), and its recovery warning (index
+// `recovery_warning`; none past the end where the rung may not be settled,
+// LoopRecovery::samples_may_settle) says so. The rungs take their seeds or ζ from the
+// same grid as the loops, or from the plane h past a flat face, so the count alone proves
+// nothing (docs/slicing.md, step 4: a spurious loop of example016 at 0.2 % noise reached
+// ζ with seeds all along the loops); the samples do not come from that grid.
+void settle_recovered(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+                      double zs, double h, const std::vector<Contour>& contours, std::size_t recovery_warning,
+                      Layer& layer) {
+  if (layer.status != LayerStatus::Recovered || recovery_warning >= layer.warnings.size() ||
+      !samples_agree(cloud, slab, f, zs, h, contours))
+    return;
+  layer.status = LayerStatus::Ok;
+  std::ostringstream w;
+  w << "; certified: every sample within " << kCoverSlab << " h of the plane agrees with the contours";
+  layer.warnings[recovery_warning] += w.str();
 }
 
 // A layer whose count agrees (Ok) with a contour no sample supports is NearEvent
@@ -640,11 +667,14 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
     use_region_boundaries(by_face, face_notes, true);
     return !face_notes.empty() && static_cast<int>(by_face.size()) == layer.zeta;
   };
+  // The loop recovery's warning, where it ran and the samples may settle it.
+  std::size_t recovery_warning = static_cast<std::size_t>(-1);
   if (comb && static_cast<int>(contours.size()) != layer.zeta) {
     LoopRecovery r = recover_with_loops(*comb, surface, plane, loops, march, through_saddles, contours.size(),
                                         layer.zeta, z, pockets);
     layer.status = r.status;
     layer.zeta = r.zeta;
+    if (r.samples_may_settle) recovery_warning = layer.warnings.size();
     layer.warnings.push_back(std::move(r.warning));
     contours = std::move(r.contours);
     layer.open_pieces = r.open;
@@ -807,6 +837,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   // A count that agrees with a ζ(z) from a failed analysis proves nothing.
   if (!comb && !analysis.failures.empty() && layer.status != LayerStatus::Mismatch)
     layer.status = LayerStatus::Unverified;
+  const bool recovered_doubt = comb && layer.status == LayerStatus::Recovered;
   const bool ok_before_band = layer.status == LayerStatus::Ok;
   const std::size_t band_warning = layer.warnings.size();
   if (comb && (layer.status == LayerStatus::Ok || layer.status == LayerStatus::Mismatch))
@@ -824,6 +855,7 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
                                               ? slab_samples(surface.cloud(), f, zs, h)
                                               : std::vector<std::uint32_t>{};
   if (band_doubt) settle_near_event(surface.cloud(), slab, f, zs, h, contours, band_warning, layer);
+  if (recovered_doubt) settle_recovered(surface.cloud(), slab, f, zs, h, contours, recovery_warning, layer);
   note_unsupported(surface.cloud(), slab, f, zs, h, contours, layer);
   if (!near_critical) note_coverage(surface.cloud(), slab, f, zs, h, contours, layer);
   if (!near_critical) note_no_contours(surface.cloud(), slab, f, zs, layer);

@@ -22,7 +22,9 @@ struct SliceContour {
   int parent = -1;                      // index of the innermost contour containing it
 };
 
-// Ok: the marched count equals ζ(z); Recovered: it does after a recovery step; Mismatch:
+// Ok: the marched count equals ζ(z) (after the combinatorial surface's recovery, too,
+// where every sample near the plane agrees with the contours: core/slicer.cpp,
+// settle_recovered); Recovered: it does after a recovery step; Mismatch:
 // it does not; Unverified: the counts agree but the Morse analysis failed its checks, so
 // ζ(z) certifies nothing (measured on the corpus: 4 layers of the 16-part file matched a
 // wrong ζ and would have been certified ok, docs/real-parts.md).

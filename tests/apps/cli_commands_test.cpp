@@ -331,7 +331,9 @@ TEST_CASE("slice with --topology surface: the double torus's layers as on the pa
     CHECK(stacks[1][i].polylines.size() == stacks[0][i].polylines.size());
 }
 
-TEST_CASE("slice with --topology surface: next to a flat face the layer is the outline h past it", "[cli][slice]") {
+TEST_CASE(
+    "slice with --topology surface: next to a flat face the layer is the outline h past it and the samples certify it",
+    "[cli][slice]") {
   // The sampled box with a hole (30 x 24 x 12, hole radius 6; h 0.96 mm at 20k points),
   // 0.05 and 0.1 mm over its bottom face: the combinatorial surface's loops count the
   // rounding of the face's edge (4 and 3 for 2); the contours marched 1 h up, moved down,
@@ -370,9 +372,18 @@ TEST_CASE("slice with --topology surface: next to a flat face the layer is the o
     CHECK(w[1] == Approx(24.0).margin(0.5));
     CHECK(hole == Approx(12.0).margin(0.5));
   }
-  const std::size_t first = report.find("\"status\": \"recovered\"");
+  // Both layers are then certified by the samples (core/slicer.cpp, settle_recovered): every
+  // sample within 0.25 h of the plane agrees with the two contours.
+  const std::string certified =
+      "(ζ taken there); certified: every sample within 0.25 h of the plane agrees with the "
+      "contours\"";
+  const std::size_t first = report.find(certified);
   REQUIRE(first != std::string::npos);
-  CHECK(report.find("\"status\": \"recovered\"", first + 1) != std::string::npos);  // both layers
+  CHECK(report.find(certified, first + 1) != std::string::npos);
+  const std::size_t ok = report.find("\"status\": \"ok\"");
+  REQUIRE(ok != std::string::npos);
+  CHECK(report.find("\"status\": \"ok\"", ok + 1) != std::string::npos);  // both layers
+  CHECK(report.find("\"status\": \"recovered\"") == std::string::npos);
 }
 
 TEST_CASE("the topology route is saved with --save, read back with --load, and a bad one in a profile is refused",
