@@ -144,6 +144,9 @@ void write_json(const std::string& path, const PreparedInput& in, const MorseAna
     j.key("flat_face_heights").begin_array();
     for (const double z : c.flat_heights) j.value(z);
     j.end_array();
+    j.key("face_heights").begin_array();
+    for (const double z : c.face_heights) j.value(z);
+    j.end_array();
     j.end_object();
   }
   j.key("candidates").begin_object();

@@ -234,6 +234,20 @@ namespace mlslice {
 
 namespace {
 
+// Runs of ascending heights within `tol` of their first that hold `count` or more: the
+// first of each.
+std::vector<double> height_runs(std::vector<double> z, double tol, std::size_t count) {
+  std::sort(z.begin(), z.end());
+  std::vector<double> out;
+  for (std::size_t i = 0; i < z.size();) {
+    std::size_t j = i;
+    while (j < z.size() && z[j] - z[i] <= tol) ++j;
+    if (j - i >= count) out.push_back(z[i]);
+    i = j;
+  }
+  return out;
+}
+
 // CombinatorialAnalysis::flat_heights: the heights of the flat triangles (all three
 // vertices within kFlatFaceTolerance h of one height), sorted, in runs within that
 // tolerance of their first that hold kFlatFaceTriangles or more. A triangle of the
@@ -249,14 +263,24 @@ std::vector<double> flat_face_heights(const CombinatorialSurface& cs, const Surf
     const double a = f(cs.vertices[tri[0]]), b = f(cs.vertices[tri[1]]), c = f(cs.vertices[tri[2]]);
     if (std::max({a, b, c}) - std::min({a, b, c}) <= tol) z.push_back(a);
   }
-  std::sort(z.begin(), z.end());
-  std::vector<double> out;
-  for (std::size_t i = 0; i < z.size();) {
-    std::size_t j = i;
-    while (j < z.size() && z[j] - z[i] <= tol) ++j;
-    if (j - i >= kFlatFaceTriangles) out.push_back(z[i]);
-    i = j;
-  }
+  return height_runs(std::move(z), tol, kFlatFaceTriangles);
+}
+
+// The faces by the samples (kFaceSamples of them facing along ±f at one height), then
+// those by the triangles that have none of those within kFaceMatch h; ascending.
+std::vector<double> sampled_face_heights(const PointCloud& cloud, const HeightFunction& f, double h,
+                                         const std::vector<double>& by_triangles) {
+  std::vector<double> z;
+  if (!cloud.normals.empty())
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (std::abs(cloud.normals[i].dot(f.d)) >= kFaceSampleNormal) z.push_back(f(cloud.points[i]));
+  std::vector<double> out = height_runs(std::move(z), kFaceSampleTolerance * h, kFaceSamples);
+  const std::size_t sampled = out.size();
+  for (const double t : by_triangles)
+    if (std::none_of(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(sampled),
+                     [&](double s) { return std::abs(s - t) < kFaceMatch * h; }))
+      out.push_back(t);
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -271,6 +295,7 @@ std::shared_ptr<const CombinatorialAnalysis> analyse_combinatorial(const MlsSurf
   drop_unsupported(a->topology, a->surface, surface, options.threads);
   a->levels = std::make_unique<LevelSetIndex>(a->surface, a->edges, a->topology, f);
   a->flat_heights = flat_face_heights(a->surface, a->topology, f);
+  a->face_heights = sampled_face_heights(surface.cloud(), f, surface.h(), a->flat_heights);
   return a;
 }
 

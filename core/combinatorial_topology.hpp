@@ -124,12 +124,22 @@ struct CombinatorialAnalysis {
   SurfaceEdges edges;
   SurfaceTopology topology;
   std::unique_ptr<LevelSetIndex> levels;
-  // Heights (mm, along f) of the flat faces across f: kFlatFaceTriangles or more triangles
-  // of counted components lying flat at one height, to within kFlatFaceTolerance h. The
-  // corners' value is the distance to the samples' plane, linear across a flat face, so
-  // the vertices interpolated on it lie on it to rounding (combinatorial_surface.hpp).
-  // Ascending.
+  // Heights (mm, along f) of the flat faces across f by the triangles, ascending:
+  // kFlatFaceTriangles or more triangles of counted components lying flat at one height,
+  // to within kFlatFaceTolerance h. The corners' value is the distance to the samples'
+  // plane, linear across a flat face, so the vertices interpolated on it lie on it to
+  // rounding (combinatorial_surface.hpp). The loops keep their fragments within h of these
+  // (core/slicer.cpp, level_loops).
   std::vector<double> flat_heights;
+  // The flat faces by the samples (kFaceSamples or more facing along ±f at one height, to
+  // kFaceSampleTolerance h), and those of flat_heights with none of them within kFaceMatch
+  // h; ascending. The recovery's flat-face rungs look for these (core/slicer.cpp,
+  // past_flat_face). A face only a few cells across, such as a boss's top or a pocket's
+  // floor, has too few flat triangles, and next to a face's edge their height can be off
+  // it (measured on the corpus, clean, 100k points: the plate with bosses has 2 of its 10
+  // faces by the triangles, the stairs 11 of its 12 treads and its bottom, one 0.015 mm
+  // off, and the sign's bottom by the triangles lies 0.16 mm under its samples).
+  std::vector<double> face_heights;
 };
 
 // A face: this many flat triangles at one height (a face of a few grid cells).
@@ -137,6 +147,16 @@ constexpr std::size_t kFlatFaceTriangles = 16;
 // Flat: within this (in h). The vertices on a face lie on it to rounding (about 1e-15 of
 // the coordinates); a curved or sloped patch differs by far more across a triangle.
 constexpr double kFlatFaceTolerance = 1e-9;
+// A face by its samples: this many (about 3 h² of face at the usual spacing of h/3) whose
+// normals lie within 2.6° of ±f (|n·f| ≥ kFaceSampleNormal) and whose heights agree within
+// kFaceSampleTolerance h. A sampled CAD face has its samples on it to rounding; noise
+// spreads them (0.2 % of the diagonal: 0.3 mm), and then only the triangles say where a
+// face is (none at that noise on the corpus). A face by the triangles within kFaceMatch h
+// of one by the samples is that face.
+constexpr std::size_t kFaceSamples = 30;
+constexpr double kFaceSampleNormal = 0.999;
+constexpr double kFaceSampleTolerance = 1e-6;
+constexpr double kFaceMatch = 0.25;
 
 std::shared_ptr<const CombinatorialAnalysis> analyse_combinatorial(const MlsSurface& surface, const HeightFunction& f,
                                                                    const CombinatorialOptions& options);

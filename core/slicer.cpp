@@ -66,10 +66,9 @@ const CombinatorialAnalysis* certifying_surface(const MorseAnalysis& analysis) {
 // edge (over about h); the recovery rungs look there, and level_loops keeps its fragments nearer a face.
 constexpr double kFaceReach = 1.0;
 
-// The combinatorial surface's flat face nearest the plane zs if it lies within kFaceReach
-// h of it, else null.
-const double* near_flat_face(const CombinatorialAnalysis& c, double zs, double h) {
-  const auto& faces = c.flat_heights;
+// The face of `faces` (CombinatorialAnalysis::flat_heights or face_heights) nearest the
+// plane zs if it lies within kFaceReach h of it, else null.
+const double* near_flat_face(const std::vector<double>& faces, double zs, double h) {
   const auto nearest = std::min_element(faces.begin(), faces.end(),
                                         [&](double a, double b) { return std::abs(a - zs) < std::abs(b - zs); });
   if (nearest == faces.end() || !(std::abs(*nearest - zs) < kFaceReach * h)) return nullptr;
@@ -100,7 +99,7 @@ std::vector<LevelLoop> level_loops(const CombinatorialAnalysis& c, const MlsSurf
   // face when the count is not ζ; left out as fragments, the rounding would be kept as the
   // layer's contours (measured: the sampled box with a hole, 0.05 mm over its bottom face,
   // a hole 13.7 mm across for 12).
-  if (!near_flat_face(c, zs, surface.h())) drop_fragments(loops, surface.h(), c.surface.cell);
+  if (!near_flat_face(c.flat_heights, zs, surface.h())) drop_fragments(loops, surface.h(), c.surface.cell);
   return loops;
 }
 
@@ -149,11 +148,11 @@ struct PastFace {
 };
 bool past_flat_face(const CombinatorialAnalysis& comb, const MlsSurface& surface, double zs, PastFace& out) {
   const double h = surface.h();
-  const double* nearest = near_flat_face(comb, zs, h);
+  const double* nearest = near_flat_face(comb.face_heights, zs, h);
   if (!nearest || std::abs(*nearest - zs) < kOnFace * h) return false;
   out.face = *nearest;
   out.beyond = out.face + std::copysign(kFaceReach * h, zs - out.face);
-  for (const double other : comb.flat_heights)
+  for (const double other : comb.face_heights)
     if (other != out.face && (other - out.face) * (other - out.beyond) <= 0) return false;
   out.loops = level_loops(comb, surface, out.beyond);
   return true;

@@ -1,9 +1,11 @@
 // The combinatorial surface and its topology: exact χ, genus and level-set loops on
 // meshes whose answer is known, and on the surfaces built from sampled analytic shapes.
+#include "core/combinatorial_topology.hpp"
+
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "core/analytic_mesh.hpp"
-#include "core/combinatorial_topology.hpp"
 #include "core/morse_analysis.hpp"
 #include "support/exact_slices.hpp"
 #include "support/fixtures.hpp"
@@ -142,6 +144,46 @@ TEST_CASE("combinatorial surface: two shapes in one cloud are two components",
   CHECK(c->levels->loops(0.0)[0].component != c->levels->loops(0.0)[1].component);
 }
 
+TEST_CASE("combinatorial surface: a boss's top too small for the flat triangles is a face by its samples",
+          "[combinatorial]") {
+  // The box (20 x 16 x 12, its top at z = 6; h 0.46 mm at 20k points) with a boss of
+  // radius 1 mm and height 1 mm on its top, sampled at the box's density (13 samples a
+  // mm²): 42 samples on the boss's top, at z = 7 to rounding. Its top is about 4 h across,
+  // a few grid cells: the triangles flat at its height are too few for a face.
+  auto s = test::sampled_surface(ShapeKind::Box, 20000);
+  PointCloud cloud;
+  for (std::size_t i = 0; i < s.cloud.size(); ++i) {
+    const Eigen::Vector3d& p = s.cloud.points[i];
+    if (p.z() > 6.0 - 1e-9 && p.head<2>().norm() < 1.0) continue;  // under the boss
+    cloud.points.push_back(p);
+    cloud.normals.push_back(s.cloud.normals[i]);
+  }
+  const double density = 20000.0 / s.shape->area();
+  Random rng(11);
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < static_cast<int>(density * pi); ++k) {  // the top, by area
+    const double r = std::sqrt(rng.uniform()), a = rng.uniform(0.0, 2.0 * pi);
+    cloud.points.emplace_back(r * std::cos(a), r * std::sin(a), 7.0);
+    cloud.normals.emplace_back(0.0, 0.0, 1.0);
+  }
+  for (int k = 0; k < static_cast<int>(density * 2.0 * pi); ++k) {  // the side
+    const double a = rng.uniform(0.0, 2.0 * pi), z = rng.uniform(6.0, 7.0);
+    cloud.points.emplace_back(std::cos(a), std::sin(a), z);
+    cloud.normals.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+  const UniformGridIndex index(cloud.points, 3.0 * s.h);
+  const MlsSurface surface(cloud, index, s.h);
+  const auto c = analyse_combinatorial(surface, HeightFunction{}, CombinatorialOptions{});
+  // The faces: exactly the box's bottom and top and the boss's top, at the samples'
+  // heights; by the triangles, not the boss's top.
+  REQUIRE(c->face_heights.size() == 3);
+  CHECK(c->face_heights[0] == Approx(-6.0).margin(1e-6 * s.h));
+  CHECK(c->face_heights[1] == Approx(6.0).margin(1e-6 * s.h));
+  CHECK(c->face_heights[2] == Approx(7.0).margin(1e-6 * s.h));
+  CHECK(std::none_of(c->flat_heights.begin(), c->flat_heights.end(),
+                     [&](double z) { return std::abs(z - 7.0) < 0.25 * s.h; }));
+}
+
 TEST_CASE("combinatorial surface: the flat faces across the height are found, and no others", "[combinatorial]") {
   // The box (20 x 16 x 12, centred) has its flat faces at z = ±6; its vertical faces put
   // rows of vertices at every grid plane's height but no triangle flat (the header). The
@@ -154,6 +196,7 @@ TEST_CASE("combinatorial surface: the flat faces across the height are found, an
     const bool boxed = kind == ShapeKind::Box || kind == ShapeKind::BoxWithHole;
     if (!boxed) {
       CHECK(c->flat_heights.empty());
+      CHECK(c->face_heights.empty());
       continue;
     }
     // Both faces are found; any other flat height lies within 0.05 h of one: over the box
@@ -173,5 +216,9 @@ TEST_CASE("combinatorial surface: the flat faces across the height are found, an
       CAPTURE(f);
       CHECK(std::min(std::abs(f - b.min.z()), std::abs(f - b.max.z())) < 0.05 * s.h);
     }
+    // By the samples, the two faces exactly, those heights by the triangles with them.
+    REQUIRE(c->face_heights.size() == 2);
+    CHECK(c->face_heights[0] == Approx(b.min.z()).margin(1e-6 * s.h));
+    CHECK(c->face_heights[1] == Approx(b.max.z()).margin(1e-6 * s.h));
   }
 }
