@@ -137,7 +137,7 @@ struct CombinatorialAnalysis {
   // past_flat_face). A face only a few cells across, such as a boss's top or a pocket's
   // floor, has too few flat triangles, and next to a face's edge their height can be off
   // it (measured on the corpus, clean, 100k points: the plate with bosses has 2 of its 10
-  // faces by the triangles, the stairs 11 of its 12 treads and its bottom, one 0.015 mm
+  // faces by the triangles, the stairs 10 of its 11 treads and its bottom, one 0.015 mm
   // off, and the sign's bottom by the triangles lies 0.16 mm under its samples).
   std::vector<double> face_heights;
 };
