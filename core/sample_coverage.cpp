@@ -38,18 +38,42 @@ std::size_t unsupported_contours(const PointCloud& cloud, const HeightFunction& 
 
 namespace {
 
-// The contours' points at most kCoverStep h apart, in a grid that answers "is a contour
-// within r" for r up to kCoverRadius h; and the contours in the plane's frame (u, v) for
-// the even-odd test, made on first use.
+// The contours' points at most kCoverStep h apart, with the contour's outward normal at
+// each (its tangent × d: a contour runs counter-clockwise seen from +d round material and
+// clockwise round a hole, core/contour_march.hpp), in a grid that answers "is a contour
+// within r" and "which way does the nearest contour point face" for r up to kCoverRadius
+// h; and the contours in the plane's frame (u, v) for the even-odd test, made on first use.
 class ContourReach {
  public:
   ContourReach(const HeightFunction& f, double h, const std::vector<Contour>& contours)
       : f_(f), contours_(contours) {
-    for (const Contour& c : contours) densify_contour(c, kCoverStep * h, along_);
+    for (const Contour& c : contours) {
+      const std::size_t first = along_.size();
+      densify_contour(c, kCoverStep * h, along_);
+      for (std::size_t k = first; k < along_.size(); ++k) {
+        const Eigen::Vector3d& next = k + 1 < along_.size() ? along_[k + 1] : along_[first];
+        normals_.push_back((next - along_[k]).cross(f.d).normalized());
+      }
+    }
     if (!along_.empty()) index_ = std::make_unique<UniformGridIndex>(along_, kCoverRadius * h);
   }
   bool within(const Eigen::Vector3d& q, double radius) const { return index_ && has_point_within(*index_, q, radius); }
   bool empty() const { return contours_.empty(); }
+  // Whether the contour point nearest `q` within `radius` faces against `n` (a sample's
+  // normal), both taken along the plane; false where no contour point is that near.
+  bool faces_against(const Eigen::Vector3d& q, const Eigen::Vector3d& n, double radius) const {
+    if (!index_) return false;
+    thread_local std::vector<std::uint32_t> hits;
+    index_->radius_search(q, radius, hits);
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t nearest = 0;
+    for (const std::uint32_t k : hits)
+      if ((along_[k] - q).squaredNorm() < best) {
+        best = (along_[k] - q).squaredNorm();
+        nearest = k;
+      }
+    return !hits.empty() && normals_[nearest].dot(n - n.dot(f_.d) * f_.d) < 0.0;
+  }
   bool inside(const Eigen::Vector3d& q) {
     if (polygons_.empty()) {
       f_.frame(u_, v_);
@@ -66,7 +90,7 @@ class ContourReach {
  private:
   const HeightFunction& f_;
   const std::vector<Contour>& contours_;
-  std::vector<Eigen::Vector3d> along_;
+  std::vector<Eigen::Vector3d> along_, normals_;
   std::unique_ptr<UniformGridIndex> index_;
   std::vector<std::vector<Eigen::Vector2d>> polygons_;
   Eigen::Vector3d u_, v_;
@@ -110,45 +134,6 @@ class FaceBetween {
   const HeightFunction& f_;
   double zs_, reach_;
   std::vector<double> heights_;
-  std::unique_ptr<UniformGridIndex> index_;
-};
-
-// The contours' points at most kCoverStep h apart with the contour's outward normal there
-// (its tangent × d: a contour runs counter-clockwise seen from +d round material and
-// clockwise round a hole, core/contour_march.hpp), to ask which way the contour nearest a
-// sample faces.
-class ContourFacing {
- public:
-  ContourFacing(const HeightFunction& f, double h, const std::vector<Contour>& contours) : d_(f.d) {
-    for (const Contour& c : contours) {
-      const std::size_t first = along_.size();
-      densify_contour(c, kCoverStep * h, along_);
-      for (std::size_t k = first; k < along_.size(); ++k) {
-        const Eigen::Vector3d& next = k + 1 < along_.size() ? along_[k + 1] : along_[first];
-        normals_.push_back((next - along_[k]).cross(d_).normalized());
-      }
-    }
-    if (!along_.empty()) index_ = std::make_unique<UniformGridIndex>(along_, kCoverRadius * h);
-  }
-  // Whether the contour point nearest `q` within `radius` faces against `n` (a sample's
-  // normal); false where no contour point is that near.
-  bool faces_against(const Eigen::Vector3d& q, const Eigen::Vector3d& n, double radius) const {
-    if (!index_) return false;
-    thread_local std::vector<std::uint32_t> hits;
-    index_->radius_search(q, radius, hits);
-    double best = std::numeric_limits<double>::infinity();
-    std::uint32_t nearest = 0;
-    for (const std::uint32_t k : hits)
-      if ((along_[k] - q).squaredNorm() < best) {
-        best = (along_[k] - q).squaredNorm();
-        nearest = k;
-      }
-    return !hits.empty() && normals_[nearest].dot(n - n.dot(d_) * d_) < 0.0;
-  }
-
- private:
-  Eigen::Vector3d d_;
-  std::vector<Eigen::Vector3d> along_, normals_;
   std::unique_ptr<UniformGridIndex> index_;
 };
 
@@ -202,10 +187,9 @@ std::size_t wrong_side_of(const PointCloud& cloud, const std::vector<std::uint32
 }
 
 std::size_t misfacing_of(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
-                         double zs, double h, const std::vector<Contour>& contours, const FaceBetween& face,
+                         double zs, double h, const ContourReach& facing, const FaceBetween& face,
                          Eigen::Vector3d& where) {
   if (cloud.normals.empty()) return 0;
-  const ContourFacing facing(f, h, contours);
   std::size_t out = 0;
   for (const std::uint32_t i : slab) {
     if (!steep(cloud, i, f)) continue;
@@ -232,7 +216,7 @@ std::size_t wrong_side_samples(const PointCloud& cloud, const std::vector<std::u
 
 std::size_t misfacing_samples(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                               double zs, double h, const std::vector<Contour>& contours, Eigen::Vector3d& where) {
-  return misfacing_of(cloud, slab, f, zs, h, contours, FaceBetween(cloud, slab, f, zs, h), where);
+  return misfacing_of(cloud, slab, f, zs, h, ContourReach(f, h, contours), FaceBetween(cloud, slab, f, zs, h), where);
 }
 
 bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f, double zs,
@@ -242,7 +226,7 @@ bool samples_agree(const PointCloud& cloud, const std::vector<std::uint32_t>& sl
   ContourReach reach(f, h, contours);
   const FaceBetween face(cloud, slab, f, zs, h);
   if (wrong_side_of(cloud, slab, f, zs, h, reach, where) > 0) return false;
-  if (misfacing_of(cloud, slab, f, zs, h, contours, face, where) > 0) return false;
+  if (misfacing_of(cloud, slab, f, zs, h, reach, face, where) > 0) return false;
   const CoverageCheck c = coverage_of(cloud, slab, f, zs, h, reach, face);
   if (c.uncovered > 0 || c.buried > 0) return false;
   return !contours.empty() || !samples_straddle(cloud, slab, f, zs);

@@ -395,12 +395,14 @@ void note_near_event(const CombinatorialAnalysis& c, const MlsSurface& surface, 
 // its faces' samples would face against that contour. Measured on the corpus at 100k points (docs/real-parts.md):
 // clean, 100 of 164 such layers Ok again, each with the mesh's count, the 28 with a
 // wrong count still NearEvent; at 0.2 % noise 14, each right.
-void settle_near_event(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+// Returns whether it settled the layer.
+bool settle_near_event(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                        double zs, double h, const std::vector<Contour>& contours, std::size_t band_warning,
                        Layer& layer) {
-  if (layer.status != LayerStatus::NearEvent || !samples_agree(cloud, slab, f, zs, h, contours)) return;
+  if (layer.status != LayerStatus::NearEvent || !samples_agree(cloud, slab, f, zs, h, contours)) return false;
   layer.status = LayerStatus::Ok;
   layer.warnings.erase(layer.warnings.begin() + static_cast<std::ptrdiff_t>(band_warning));
+  return true;
 }
 
 // A layer the loop recovery gave ζ contours (Recovered, on the combinatorial surface's
@@ -411,16 +413,18 @@ void settle_near_event(const PointCloud& cloud, const std::vector<std::uint32_t>
 // same grid as the loops, or from the plane h past a flat face, so the count alone proves
 // nothing (docs/slicing.md, step 4: a spurious loop of example016 at 0.2 % noise reached
 // ζ with seeds all along the loops); the samples do not come from that grid.
-void settle_recovered(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
+// Returns whether it settled the layer.
+bool settle_recovered(const PointCloud& cloud, const std::vector<std::uint32_t>& slab, const HeightFunction& f,
                       double zs, double h, const std::vector<Contour>& contours, std::size_t recovery_warning,
                       Layer& layer) {
   if (layer.status != LayerStatus::Recovered || recovery_warning >= layer.warnings.size() ||
       !samples_agree(cloud, slab, f, zs, h, contours))
-    return;
+    return false;
   layer.status = LayerStatus::Ok;
   std::ostringstream w;
   w << "; certified: every sample within " << kCoverSlab << " h of the plane agrees with the contours";
   layer.warnings[recovery_warning] += w.str();
+  return true;
 }
 
 // A layer whose count agrees (Ok) with a contour no sample supports is NearEvent
@@ -853,8 +857,12 @@ Layer slice_plane(const MlsSurface& surface, const MorseAnalysis& analysis, cons
   const std::vector<std::uint32_t> slab = layer.status == LayerStatus::Ok || !near_critical || band_doubt
                                               ? slab_samples(surface.cloud(), f, zs, h)
                                               : std::vector<std::uint32_t>{};
-  if (band_doubt) settle_near_event(surface.cloud(), slab, f, zs, h, contours, band_warning, layer);
-  if (recovered_doubt) settle_recovered(surface.cloud(), slab, f, zs, h, contours, recovery_warning, layer);
+  // A layer the samples settle has passed every test below already (samples_agree is
+  // stricter than each), so they are not run again on it.
+  const bool settled =
+      (band_doubt && settle_near_event(surface.cloud(), slab, f, zs, h, contours, band_warning, layer)) ||
+      (recovered_doubt && settle_recovered(surface.cloud(), slab, f, zs, h, contours, recovery_warning, layer));
+  if (settled) return layer;
   note_unsupported(surface.cloud(), slab, f, zs, h, contours, layer);
   if (!near_critical) note_coverage(surface.cloud(), slab, f, zs, h, contours, layer);
   if (!near_critical) note_no_contours(surface.cloud(), slab, f, zs, layer);
